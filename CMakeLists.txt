@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(uavca VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UAVCA_WERROR "Treat warnings as errors" OFF)
+option(UAVCA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(UAVCA_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict inside libstdc++ for `"text" + std::string` at -O2
+  # (GCC bug 105329, fixed in 13); the warning is silenced there only.
+  add_compile_options(-Wno-restrict)
+endif()
+if(UAVCA_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# One library target per module; dependencies run one way:
+# core <- world <- detect <- plan <- planners ; sim sees only plan's interfaces ; io knows formats.
+add_subdirectory(src)
+add_subdirectory(app)
+
+if(UAVCA_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(UAVCA_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,85 @@
+// uavca planners / uavca params: the registries, listed.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "planners/registry.hpp"
+#include "run_options.hpp"
+
+namespace uavca::app {
+namespace {
+
+nlohmann::json params_json(const std::vector<ParamInfo>& params) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : params) {
+    list.push_back({{"name", p.name}, {"unit", p.unit}, {"range", p.range}, {"default", p.value}, {"doc", p.doc}});
+  }
+  return list;
+}
+
+void print_params(const std::vector<ParamInfo>& params) {
+  for (const auto& p : params) {
+    std::printf("    %-24s %-10s %-8s %-18s %s\n", p.name.c_str(), p.value.c_str(), p.unit.c_str(),
+                p.range.c_str(), p.doc.c_str());
+  }
+}
+
+int run_planners(bool json) {
+  if (json) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& e : planner_registry()) {
+      list.push_back({{"name", e.name}, {"summary", e.summary}, {"source", e.source}, {"params", params_json(e.params)}});
+    }
+    std::cout << list.dump(2) << "\n";
+    return 0;
+  }
+  for (const auto& e : planner_registry()) {
+    std::printf("%s\n  %s [%s]\n", e.name.c_str(), e.summary.c_str(), e.source.c_str());
+    if (e.params.empty()) {
+      std::printf("    (no parameters)\n");
+    } else {
+      std::printf("    %-24s %-10s %-8s %-18s %s\n", "parameter", "default", "unit", "range", "meaning");
+      print_params(e.params);
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
+
+int run_params(const RunOptions& run, bool json) {
+  const Preset preset = run.resolve(nullptr);
+  if (json) {
+    std::cout << nlohmann::json{{"preset", preset.name}, {"params", params_json(preset.describe())}}.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("preset %s\n    %-24s %-10s %-8s %-18s %s\n", preset.name.c_str(), "parameter", "value",
+              "unit", "range", "meaning");
+  print_params(preset.describe());
+  return 0;
+}
+
+}  // namespace
+
+void add_catalogue(CLI::App& app, Action& action) {
+  auto* planners = app.add_subcommand(
+      "planners", "List every planner: its name, what it is, and its parameters with defaults.");
+  auto planners_json = std::make_shared<bool>(false);
+  planners->add_flag("--json", *planners_json, "print JSON");
+  planners->callback([planners_json, &action] { action = [planners_json] { return run_planners(*planners_json); }; });
+
+  auto* params = app.add_subcommand(
+      "params", "List the simulation parameters of a preset (what --set can change besides a "
+                "planner's own), with their values.");
+  auto run = std::make_shared<RunOptions>();
+  auto params_json_flag = std::make_shared<bool>(false);
+  params->add_flag("--json", *params_json_flag, "print JSON");
+  run->add_to(*params);
+  params->callback([run, params_json_flag, &action] {
+    action = [run, params_json_flag] { return run_params(*run, *params_json_flag); };
+  });
+}
+
+}  // namespace uavca::app

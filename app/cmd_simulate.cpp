@@ -1,0 +1,114 @@
+// uavca simulate: one run of a scenario per planner, its metrics, and optionally its trace.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/result_json.hpp"
+#include "io/scenario_json.hpp"
+#include "io/trace_json.hpp"
+#include "planners/registry.hpp"
+#include "run_options.hpp"
+#include "sim/simulator.hpp"
+
+namespace uavca::app {
+namespace {
+
+struct SimulateOptions {
+  std::string file;
+  std::vector<std::string> planners{"astar-conservative"};
+  bool json = false;
+  std::string trace;
+  RunOptions run;
+};
+
+std::string cell_text(const nlohmann::json& v) {
+  if (v.is_null()) return "-";
+  if (v.is_number_float()) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", v.get<double>());
+    return buf;
+  }
+  return v.dump();
+}
+
+void print_table(const std::vector<nlohmann::json>& results) {
+  static const char* const kRows[] = {
+      "uavs_total", "crashes", "crashed_uavs", "survival_rate", "conflicts", "deviation_ratio_mean",
+      "deviation_ratio_max", "min_separation_m", "missions_completed", "time_to_complete_s_mean",
+      "duration_s", "planner_calls", "plan_time_ms_p50", "plan_time_ms_p99", "nodes_expanded",
+      "fallbacks", "boundary_clamps"};
+  std::printf("%-24s", "metric");
+  for (const auto& r : results) std::printf(" %20s", r["planner"].get<std::string>().c_str());
+  std::printf("\n");
+  for (const char* row : kRows) {
+    std::printf("%-24s", row);
+    for (const auto& r : results) std::printf(" %20s", cell_text(r[row]).c_str());
+    std::printf("\n");
+  }
+  std::printf("crash rule: %s\n", results.front()["crash_rule"].get<std::string>().c_str());
+}
+
+int run_simulate(const SimulateOptions& o) {
+  std::vector<ParamOverride> planner_overrides;
+  const Preset preset = o.run.resolve(&planner_overrides);
+  const Scenario scenario = load_scenario(o.file, preset.world);
+
+  // Check every planner and its parameters before running anything.
+  std::vector<std::pair<const PlannerEntry*, PlannerFactory>> runs;
+  for (const auto& name : o.planners) {
+    const PlannerEntry* entry = find_planner(name);
+    if (entry == nullptr) {
+      throw InputError("unknown planner '" + name + "' (known: " + planner_names() + ")");
+    }
+    std::vector<ParamOverride> mine;
+    for (const auto& ov : planner_overrides) {
+      if (o.planners.size() == 1 || entry->accepts(ov.key)) mine.push_back(ov);
+    }
+    runs.emplace_back(entry, entry->configure(mine));
+  }
+  for (const auto& ov : planner_overrides) {
+    bool used = false;
+    for (const auto& [entry, factory] : runs) used = used || entry->accepts(ov.key);
+    if (!used) throw InputError("unknown parameter '" + ov.key + "' (see `uavca params` and `uavca planners`)");
+  }
+  if (!o.trace.empty()) {
+    if (runs.size() != 1) throw InputError("--trace takes a run of one planner");
+    check_writable(o.trace);
+  }
+
+  std::vector<nlohmann::json> results;
+  for (const auto& [entry, factory] : runs) {
+    const RunOutput out = simulate(scenario, preset, factory, {entry->name, !o.trace.empty()});
+    results.push_back(metrics_to_json(out.metrics));
+    if (out.trace) write_file_atomically(o.trace, trace_to_json(scenario, preset, out.metrics, *out.trace));
+  }
+  if (o.json) {
+    std::cout << (results.size() == 1 ? results.front() : nlohmann::json(results)).dump(2) << "\n";
+  } else {
+    print_table(results);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_simulate(CLI::App& app, Action& action) {
+  auto o = std::make_shared<SimulateOptions>();
+  auto* cmd = app.add_subcommand(
+      "simulate", "Fly a scenario with a planner and print the metrics (SPEC 5). Several "
+                  "planners (--planner a,b or repeated) run the same scenario side by side.");
+  cmd->add_option("file", o->file, "scenario file (JSON)")->required();
+  cmd->add_option("--planner", o->planners, "planner name(s); `uavca planners` lists them")
+      ->delimiter(',')->capture_default_str();
+  cmd->add_flag("--json", o->json, "print one JSON object (an array for several planners)");
+  cmd->add_option("--trace", o->trace, "write every UAV's flown trajectory (docs/trace-format.md)");
+  o->run.add_to(*cmd);
+  cmd->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
+}
+
+}  // namespace uavca::app

@@ -1,0 +1,18 @@
+#pragma once
+// The command line's subcommands. Each `add_*` registers a subcommand on the app and the
+// action to run when it is chosen; actions return the exit status (SPEC 8: 0 success, 2 bad
+// input or usage, 1 anything else) and let InputError propagate to main.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace uavca::app {
+
+using Action = std::function<int()>;
+
+void add_generate(CLI::App& app, Action& action);
+void add_simulate(CLI::App& app, Action& action);
+void add_detect(CLI::App& app, Action& action);
+void add_catalogue(CLI::App& app, Action& action);  // `planners` and `params`
+
+}  // namespace uavca::app

@@ -1,0 +1,24 @@
+#pragma once
+// What every command that runs the world shares: a preset and `--set key=value` overrides,
+// split between the preset's parameters and the planner's.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "core/params.hpp"
+#include "sim/preset.hpp"
+
+namespace uavca::app {
+
+struct RunOptions {
+  std::string preset = "thesis";
+  std::vector<std::string> sets;
+
+  void add_to(CLI::App& command);
+  // The preset with every override that names one of its parameters applied; the others are
+  // returned in `planner_overrides` (or rejected as unknown when `allow_planner` is false).
+  [[nodiscard]] Preset resolve(std::vector<ParamOverride>* planner_overrides) const;
+};
+
+}  // namespace uavca::app

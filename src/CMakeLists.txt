@@ -1,0 +1,22 @@
+function(uavca_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(uavca_${name} STATIC ${M_SOURCES})
+  add_library(uavca::${name} ALIAS uavca_${name})
+  target_include_directories(uavca_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(uavca_${name} PUBLIC ${M_DEPS})
+endfunction()
+
+uavca_module(core SOURCES core/rng.cpp core/angle.cpp core/params.cpp)
+uavca_module(world SOURCES world/field.cpp world/kinematics.cpp world/mission.cpp world/generator.cpp
+             DEPS uavca::core)
+uavca_module(detect SOURCES detect/cpa.cpp detect/conflict_detector.cpp DEPS uavca::world)
+uavca_module(plan SOURCES plan/planner.cpp DEPS uavca::detect)
+uavca_module(planner_none SOURCES planners/none/straight_planner.cpp DEPS uavca::plan)
+uavca_module(planner_astar SOURCES planners/astar/danger_grid.cpp planners/astar/heuristics.cpp
+             planners/astar/astar_planner.cpp DEPS uavca::plan)
+uavca_module(planners SOURCES planners/registry.cpp
+             DEPS uavca::planner_none uavca::planner_astar)
+uavca_module(sim SOURCES sim/guidance.cpp sim/crash_check.cpp sim/metrics.cpp sim/simulator.cpp
+             sim/preset.cpp DEPS uavca::plan)
+uavca_module(io SOURCES io/scenario_json.cpp io/result_json.cpp io/trace_json.cpp io/atomic_file.cpp
+             DEPS uavca::sim nlohmann_json::nlohmann_json)

@@ -1,0 +1,68 @@
+#include "detect/conflict_detector.hpp"
+
+namespace uavca {
+
+const ParamTable<DetectParams>& DetectParams::table() {
+  static const auto t = [] {
+    ParamTable<DetectParams> p;
+    p.real("lookahead_s", &DetectParams::lookahead_s, "s", 0, 3600,
+           "how far ahead closest approaches count as conflicts")
+        .real("conflict_distance_m", &DetectParams::conflict_distance_m, "m", 0, 1e5,
+              "predicted miss distance below which a pair is in conflict")
+        .real("alert_range_m", &DetectParams::alert_range_m, "m", 0, 1e6,
+              "intruders inside it are handed to the planner")
+        .real("hold_s", &DetectParams::hold_s, "s", 0, 3600,
+              "avoidance stays on at least this long once started")
+        .real("replan_period_s", &DetectParams::replan_period_s, "s", 0.001, 3600,
+              "time between re-plans while avoiding (rounded up to decision steps)");
+    return p;
+  }();
+  return t;
+}
+
+bool predicts_conflict(const ClosestApproach& cpa, const DetectParams& params) {
+  if (cpa.range_m < params.conflict_distance_m) return true;
+  return cpa.tau_s >= 0.0 && cpa.tau_s <= params.lookahead_s &&
+         cpa.miss_distance_m < params.conflict_distance_m;
+}
+
+std::vector<PairPrediction> predict_pairs(std::span<const Track> tracks,
+                                          const DetectParams& params) {
+  std::vector<PairPrediction> out;
+  if (tracks.size() > 1) out.reserve(tracks.size() * (tracks.size() - 1) / 2);
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    for (std::size_t j = i + 1; j < tracks.size(); ++j) {
+      PairPrediction p;
+      p.own = i;
+      p.intruder = j;
+      p.cpa = closest_approach(tracks[i], tracks[j]);
+      p.conflict = predicts_conflict(p.cpa, params);
+      p.in_alert = p.cpa.range_m <= params.alert_range_m;
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+bool AvoidanceHold::update(double now_s, bool threat, bool anyone_in_alert,
+                           const DetectParams& params) {
+  // Small slack so that a hold of exactly k decision steps ends on step k despite rounding.
+  constexpr double kSlack_s = 1e-9;
+  if (!active_) {
+    if (threat) {
+      active_ = true;
+      hold_until_s_ = now_s + params.hold_s;
+    }
+    return active_;
+  }
+  if (now_s + kSlack_s < hold_until_s_) return true;
+  // Detection is back on after the hold: a fresh threat re-arms it.
+  if (threat) {
+    hold_until_s_ = now_s + params.hold_s;
+    return true;
+  }
+  active_ = anyone_in_alert;
+  return active_;
+}
+
+}  // namespace uavca

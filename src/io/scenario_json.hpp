@@ -1,0 +1,24 @@
+#pragma once
+// The scenario file (SPEC 8), read strictly: unknown keys, wrong types, NaN or infinite
+// numbers, points outside the field, non-positive speeds or turn rates, duplicate ids and empty
+// waypoint lists are InputErrors that name the field and the UAV.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "sim/sim_params.hpp"
+#include "world/scenario.hpp"
+
+namespace uavca {
+
+// `source` names the input in messages (a file name).
+[[nodiscard]] Scenario parse_scenario(std::string_view json_text, const WorldDefaults& defaults,
+                                      std::string_view source);
+[[nodiscard]] Scenario load_scenario(const std::filesystem::path& path,
+                                     const WorldDefaults& defaults);
+[[nodiscard]] std::string scenario_to_json(const Scenario& scenario);
+
+// Reads a whole file; InputError when it cannot be read.
+[[nodiscard]] std::string read_text_file(const std::filesystem::path& path);
+
+}  // namespace uavca

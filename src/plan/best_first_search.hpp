@@ -1,0 +1,107 @@
+#pragma once
+// A* over any search space that satisfies SearchSpace (after libMultiRobotPlanning's
+// Environment contract, checked as a C++20 concept). The steps follow the textbook (Hart,
+// Nilsson and Raphael 1968). The heuristic may be inadmissible (the thesis's are, by design),
+// so a closed node is never re-opened: the first goal popped is the answer. The budget is a
+// count of expanded nodes, not seconds, so results never depend on the machine's speed.
+#include <algorithm>
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+namespace uavca {
+
+template <class S>
+concept SearchSpace = requires(const S& space, const typename S::State& state) {
+  typename S::State;
+  { space.key(state) } -> std::convertible_to<std::uint64_t>;
+  { space.heuristic(state) } -> std::convertible_to<double>;
+  { space.is_goal(state) } -> std::convertible_to<bool>;
+  // Calls visit(successor, step_cost) for each successor, in a fixed order.
+  space.for_each_successor(state, [](const typename S::State&, double) {});
+};
+
+enum class SearchOutcome { kFound, kExhausted, kBudgetExhausted };
+
+template <class State>
+struct SearchResult {
+  SearchOutcome outcome = SearchOutcome::kExhausted;
+  std::vector<State> path;  // start first, goal last; empty unless found
+  std::size_t nodes_expanded = 0;
+};
+
+template <SearchSpace S>
+[[nodiscard]] SearchResult<typename S::State> best_first_search(const S& space,
+                                                               const typename S::State& start,
+                                                               std::size_t node_budget) {
+  using State = typename S::State;
+  struct Node {
+    State state;
+    double g;
+    std::int64_t parent;
+  };
+  struct Open {
+    double f;
+    std::uint64_t order;  // insertion order: ties go first-in, first-out, deterministically
+    std::size_t node;
+    bool operator>(const Open& o) const { return f != o.f ? f > o.f : order > o.order; }
+  };
+
+  SearchResult<State> result;
+  std::vector<Node> nodes;
+  std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+  std::unordered_map<std::uint64_t, double> best_g;  // cheapest g seen per key
+  std::unordered_map<std::uint64_t, bool> closed;
+  best_g.reserve(4 * node_budget + 16);
+  closed.reserve(node_budget + 16);
+  std::uint64_t order = 0;
+
+  nodes.push_back({start, 0.0, -1});
+  best_g[space.key(start)] = 0.0;
+  open.push({space.heuristic(start), order++, 0});
+
+  while (!open.empty()) {
+    // 1) take the open node of least f = g + h
+    const Open top = open.top();
+    open.pop();
+    const State current = nodes[top.node].state;
+    const double g = nodes[top.node].g;
+    const std::uint64_t key = space.key(current);
+    // 2) skip stale copies of a node already expanded
+    if (!closed.emplace(key, true).second) continue;
+    // 3) the goal: walk the parents back
+    if (space.is_goal(current)) {
+      result.outcome = SearchOutcome::kFound;
+      for (std::int64_t i = std::int64_t(top.node); i >= 0; i = nodes[std::size_t(i)].parent) {
+        result.path.push_back(nodes[std::size_t(i)].state);
+      }
+      std::reverse(result.path.begin(), result.path.end());
+      return result;
+    }
+    if (result.nodes_expanded >= node_budget) {
+      result.outcome = SearchOutcome::kBudgetExhausted;
+      return result;
+    }
+    // 4) expand: push each successor that improves on what is known of it
+    ++result.nodes_expanded;
+    space.for_each_successor(current, [&](const State& next, double step_cost) {
+      const std::uint64_t next_key = space.key(next);
+      if (closed.contains(next_key)) return;
+      const double next_g = g + step_cost;
+      auto [it, inserted] = best_g.try_emplace(next_key, next_g);
+      if (!inserted) {
+        if (it->second <= next_g) return;
+        it->second = next_g;
+      }
+      nodes.push_back({next, next_g, std::int64_t(top.node)});
+      open.push({next_g + space.heuristic(next), order++, nodes.size() - 1});
+    });
+  }
+  result.outcome = SearchOutcome::kExhausted;
+  return result;
+}
+
+}  // namespace uavca

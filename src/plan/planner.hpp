@@ -1,0 +1,62 @@
+#pragma once
+// The narrow front every path planner sits behind. A path planner is asked, at a decision step
+// while its UAV is avoiding, for a timed path toward the UAV's next waypoint; the simulator
+// flies whatever comes back through the UAV's own guidance and kinematics, so no planner can
+// make a UAV do what it cannot fly. An expected failure is a status, never an exception.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "detect/cpa.hpp"
+#include "world/field.hpp"
+#include "world/kinematics.hpp"
+#include "world/uav.hpp"
+
+namespace uavca {
+
+struct PlanRequest {
+  const Field* field = nullptr;
+  double now_s = 0.0;
+  double step_s = 1.0;  // the decision step: the time unit of space-time searches
+  Pose own;
+  Vec2 own_velocity_mps;
+  UavSpec spec;
+  Vec2 goal_m;                            // the UAV's next waypoint
+  std::span<const Vec2> later_waypoints;  // the mission after the goal
+  // Intruders as the detector sees them: position now and velocity from their last movement.
+  std::span<const Track> intruders;
+};
+
+enum class PlanStatus {
+  kPlanned,          // `path` holds a new plan
+  kKeepRoute,        // no avoidance: fly the mission (the `none` planner)
+  kNoPath,           // the search space holds no path to the goal
+  kBudgetExhausted,  // the node budget ran out first
+};
+
+[[nodiscard]] std::string_view to_string(PlanStatus status);
+[[nodiscard]] constexpr bool is_fallback(PlanStatus s) {
+  return s == PlanStatus::kNoPath || s == PlanStatus::kBudgetExhausted;
+}
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kKeepRoute;
+  // Points to fly through, in order, ending at the goal; the first is the UAV's next point.
+  std::vector<Vec2> path_m;
+  std::size_t nodes_expanded = 0;
+};
+
+class PathPlanner {
+ public:
+  virtual ~PathPlanner() = default;
+  // One planner instance serves one UAV, so it may keep state between calls.
+  [[nodiscard]] virtual PlanResult plan(const PlanRequest& request) = 0;
+};
+
+// Makes one planner instance per UAV, all with the same checked parameters.
+using PlannerFactory = std::function<std::unique_ptr<PathPlanner>()>;
+
+}  // namespace uavca

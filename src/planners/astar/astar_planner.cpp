@@ -1,0 +1,156 @@
+#include "planners/astar/astar_planner.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/angle.hpp"
+#include "plan/best_first_search.hpp"
+#include "planners/astar/danger_grid.hpp"
+#include "planners/astar/heuristics.hpp"
+
+namespace uavca {
+
+const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
+  static const auto make = [](HeuristicKind k) {
+    ParamTable<AstarParams> p;
+    if (k == HeuristicKind::kConservative) {
+      p.real("alpha", &AstarParams::alpha, "", 0, 1e6, "Eq. 3.4 weight of the goal distance")
+          .real("beta", &AstarParams::beta, "", 0, 1e6, "Eq. 3.4 weight of intruder proximity")
+          .real("lambda_cells", &AstarParams::lambda_cells, "cells", 0, 1e6,
+                "Eq. 3.4 proximity reference lambda")
+          .real("approach_gain", &AstarParams::approach_gain, "", 0, 1e6,
+                "factor on alpha_i, beta_i: intruder approaching, move toward it")
+          .real("retreat_gain", &AstarParams::retreat_gain, "", 0, 1e6,
+                "factor on alpha_i, beta_i: intruder approaching, move away from it")
+          .real("behind_gain", &AstarParams::behind_gain, "", 0, 1e6,
+                "factor on alpha_i, beta_i: node behind the intruder")
+          .real("right_of_way_gain", &AstarParams::right_of_way_gain, "", 0, 1e6,
+                "extra factor when crossing ahead with the intruder on the right");
+    } else {
+      p.real("aggressive_k", &AstarParams::aggressive_k, "", 0, 1e6,
+             "Eq. 3.5 weight of the intruder-distance sum");
+    }
+    p.integer("danger_radius_cells", &AstarParams::danger_radius_cells, "cells", 0, 100,
+              "cells this close to an intruder's predicted cell are blocked")
+        .integer("node_budget", &AstarParams::node_budget, "nodes", 1, 100000000,
+                 "expanded nodes before the search gives up (fallback)");
+    return p;
+  };
+  static const auto conservative = make(HeuristicKind::kConservative);
+  static const auto aggressive = make(HeuristicKind::kAggressive);
+  return kind == HeuristicKind::kConservative ? conservative : aggressive;
+}
+
+namespace {
+
+constexpr int kHeadings = 8;
+
+// A node of the search: a cell, the heading it was entered with, and the time since the plan
+// began (continuous: a diagonal move takes sqrt 2 times a straight one at constant speed).
+struct SpaceTimeState {
+  Cell cell;
+  int heading = 0;
+  double elapsed_s = 0.0;
+};
+
+class SpaceTimeGrid {
+ public:
+  using State = SpaceTimeState;
+
+  SpaceTimeGrid(const Field& field, const DangerGrid& danger, Cell goal, double step_s,
+                double speed_mps, HeuristicKind kind, const AstarParams& params)
+      : field_(field),
+        danger_(danger),
+        goal_(goal),
+        step_s_(step_s),
+        speed_mps_(speed_mps),
+        kind_(kind),
+        params_(params),
+        cells_(field.cells_per_side()) {}
+
+  // Time step used for the dangerous grids and the closed list (SPEC 4).
+  [[nodiscard]] int step_of(const State& s) const { return int(std::lround(s.elapsed_s / step_s_)); }
+
+  [[nodiscard]] std::uint64_t key(const State& s) const {
+    return (std::uint64_t(std::uint32_t(step_of(s))) << 35) |
+           (std::uint64_t(std::uint32_t(s.cell.ix) & 0xFFFF) << 19) |
+           (std::uint64_t(std::uint32_t(s.cell.iy) & 0xFFFF) << 3) | std::uint64_t(s.heading);
+  }
+
+  [[nodiscard]] bool is_goal(const State& s) const { return s.cell == goal_; }
+
+  [[nodiscard]] double heuristic(const State& s) const {
+    const int step = step_of(s);
+    intruders_.clear();
+    for (std::size_t i = 0; i < danger_.intruder_count(); ++i) {
+      if (const auto c = danger_.cell_at(i, step)) intruders_.push_back({*c, danger_.velocity(i)});
+    }
+    return kind_ == HeuristicKind::kConservative
+               ? conservative_heuristic(s.cell, s.heading, goal_, intruders_, params_)
+               : aggressive_heuristic(s.cell, goal_, intruders_, cells_, params_);
+  }
+
+  // Straight first, then the right turn, then the left: a fixed order, and one that settles
+  // ties the same way in every UAV's own frame (so two UAVs meeting head-on both go right).
+  template <class Visit>
+  void for_each_successor(const State& s, Visit&& visit) const {
+    const int from_step = step_of(s);
+    for (const int turn : {0, 1, -1}) {
+      const int heading = (s.heading + turn + kHeadings) % kHeadings;
+      const Cell off = heading_offset(heading);
+      const Cell next{s.cell.ix + off.ix, s.cell.iy + off.iy};
+      if (!field_.in_grid(next)) continue;
+      const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
+      const State n{next, heading, s.elapsed_s + length_cells * field_.cell_m / speed_mps_};
+      const int to_step = step_of(n);
+      if (danger_.blocked(next, to_step) || danger_.swaps(s.cell, from_step, next, to_step)) continue;
+      visit(n, length_cells);
+    }
+  }
+
+ private:
+  const Field& field_;
+  const DangerGrid& danger_;
+  Cell goal_;
+  double step_s_;
+  double speed_mps_;
+  HeuristicKind kind_;
+  const AstarParams& params_;
+  int cells_;
+  mutable std::vector<IntruderAtStep> intruders_;  // scratch, reused per call
+};
+
+int nearest_heading_index(double heading_rad) {
+  return int(std::lround(wrap_two_pi(heading_rad) / (kPi / 4.0))) % kHeadings;
+}
+
+}  // namespace
+
+PlanResult AstarPlanner::plan(const PlanRequest& request) {
+  const Field& field = *request.field;
+  const DangerGrid danger(field, request.intruders, request.step_s, params_.danger_radius_cells);
+  const Cell goal = field.cell_of(request.goal_m);
+  const SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_,
+                            params_);
+  const SpaceTimeState start{field.cell_of(request.own.position),
+                             nearest_heading_index(request.own.heading_rad), 0.0};
+  const auto search = best_first_search(space, start, std::size_t(params_.node_budget));
+
+  PlanResult result;
+  result.nodes_expanded = search.nodes_expanded;
+  switch (search.outcome) {
+    case SearchOutcome::kFound: break;
+    case SearchOutcome::kExhausted: result.status = PlanStatus::kNoPath; return result;
+    case SearchOutcome::kBudgetExhausted: result.status = PlanStatus::kBudgetExhausted; return result;
+  }
+  result.status = PlanStatus::kPlanned;
+  // The UAV's own cell is where it is now; the goal cell's centre gives way to the waypoint.
+  for (std::size_t i = 1; i + 1 < search.path.size(); ++i) {
+    result.path_m.push_back(field.center_of(search.path[i].cell));
+  }
+  result.path_m.push_back(request.goal_m);
+  return result;
+}
+
+}  // namespace uavca

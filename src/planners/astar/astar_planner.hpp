@@ -1,0 +1,19 @@
+#pragma once
+// The thesis planner (3.3; SPEC 4): space-time A* over (cell, heading, time step) with
+// dangerous grids and the conservative (Eq. 3.4) or aggressive (Eq. 3.5, corrected) heuristic.
+#include "plan/planner.hpp"
+#include "planners/astar/astar_params.hpp"
+
+namespace uavca {
+
+class AstarPlanner final : public PathPlanner {
+ public:
+  AstarPlanner(HeuristicKind kind, const AstarParams& params) : kind_(kind), params_(params) {}
+  [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+
+ private:
+  HeuristicKind kind_;
+  AstarParams params_;
+};
+
+}  // namespace uavca

@@ -1,0 +1,36 @@
+#pragma once
+// Dangerous grids (thesis 3.3.2): the map rebuilt at each time step from the intruders'
+// predicted positions (constant velocity from their last movement). At time step k an
+// intruder's predicted cell is blocked, and so is a move that swaps cells with it.
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "detect/cpa.hpp"
+#include "world/field.hpp"
+
+namespace uavca {
+
+class DangerGrid {
+ public:
+  DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
+             int radius_cells);
+
+  [[nodiscard]] std::size_t intruder_count() const { return intruders_.size(); }
+  [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;
+  [[nodiscard]] Vec2 velocity(std::size_t intruder) const { return intruders_[intruder].velocity_mps; }
+  // The intruder's predicted cell at `step`; none once it is predicted outside the field.
+  [[nodiscard]] std::optional<Cell> cell_at(std::size_t intruder, int step) const;
+  // Blocked: some intruder is predicted within the danger radius of `cell` at `step`.
+  [[nodiscard]] bool blocked(Cell cell, int step) const;
+  // A move from `from` (at step_from) to `to` (at step_to) that an intruder makes the other way.
+  [[nodiscard]] bool swaps(Cell from, int step_from, Cell to, int step_to) const;
+
+ private:
+  Field field_;
+  std::vector<Track> intruders_;
+  double step_s_;
+  int radius_cells_;
+};
+
+}  // namespace uavca

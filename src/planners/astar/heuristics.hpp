@@ -1,0 +1,49 @@
+#pragma once
+// The thesis's two heuristics (3.3.3), as pure functions over cells so they can be checked by
+// hand. Distances are Manhattan, in cells: "every unit of the x, y difference can be treated
+// as moving one grid" (3.2.1).
+#include <span>
+
+#include "core/vec2.hpp"
+#include "planners/astar/astar_params.hpp"
+#include "world/field.hpp"
+
+namespace uavca {
+
+// An intruder as a heuristic sees it at the node's time step.
+struct IntruderAtStep {
+  Cell cell;
+  Vec2 velocity_mps;
+};
+
+// The 8 headings of the search, clockwise from north: N, NE, E, SE, S, SW, W, NW.
+[[nodiscard]] Cell heading_offset(int heading_index);
+
+[[nodiscard]] int manhattan_cells(Cell a, Cell b);
+
+// The intruder-awareness sign tests of 3.2.1 turned into the factor on alpha_i and beta_i:
+// - the node lies ahead of the intruder (relative position times its velocity is negative,
+//   "the UAV is in front of the intruder") and the move heads toward it: approach_gain;
+// - ahead of it and heading away: retreat_gain;
+// - behind it (the intruder moves away from the node): behind_gain;
+// - ahead of it with the intruder on the move's right (crossing in front, a left turn in a
+//   head-on): times right_of_way_gain, the rules of the air.
+[[nodiscard]] double awareness_gain(Cell node, int heading_index, const IntruderAtStep& intruder,
+                                    const AstarParams& params);
+
+// Eq. 3.4: H = sum_i [ alpha_i (|X0-Xg| + |Y0-Yg|) + beta_i (lambda - (|Xi-X0| + |Yi-Y0|)) ],
+// alpha_i = alpha * gain_i, beta_i = beta * gain_i. The proximity term is floored at zero, so
+// an intruder beyond lambda adds nothing (rather than rewarding distance without bound). With
+// no intruder, H is the Manhattan distance.
+[[nodiscard]] double conservative_heuristic(Cell node, int heading_index, Cell goal,
+                                            std::span<const IntruderAtStep> intruders,
+                                            const AstarParams& params);
+
+// Eq. 3.5 as SPEC 4 corrects it (the printed form puts the goal distance inside the negated
+// sum, which would reward moving away from the goal):
+// H = (|X0-Xg| + |Y0-Yg|) + k (2 * fieldsize - sum_i (|Xi-X0| + |Yi-Y0|)), fieldsize in cells.
+[[nodiscard]] double aggressive_heuristic(Cell node, Cell goal,
+                                          std::span<const IntruderAtStep> intruders,
+                                          int field_cells, const AstarParams& params);
+
+}  // namespace uavca

@@ -1,0 +1,15 @@
+#include "sim/crash_check.hpp"
+
+#include <algorithm>
+
+namespace uavca {
+
+double min_distance_over_tick(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+  const Vec2 r0 = b0 - a0;
+  const Vec2 dr = (b1 - a1) - r0;
+  const double dd = norm2(dr);
+  const double s = dd > 0.0 ? std::clamp(-dot(r0, dr) / dd, 0.0, 1.0) : 0.0;
+  return norm(r0 + dr * s);
+}
+
+}  // namespace uavca

@@ -1,0 +1,37 @@
+#pragma once
+// Guidance: the heading a UAV asks of its autopilot. The kinematics then turn toward it within
+// the turn-rate limit, so guidance can never make a UAV fly what it cannot.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "world/field.hpp"
+#include "world/kinematics.hpp"
+
+namespace uavca {
+
+[[nodiscard]] double heading_to(const Pose& pose, Vec2 target);
+
+// Pure pursuit along a polyline: aim at the point `lookahead_m` ahead of the UAV's projection
+// on the path. `progress` (the segment the UAV is on) only moves forward.
+class PathPursuit {
+ public:
+  PathPursuit() = default;
+  // `path` starts where the UAV is when the plan is handed over.
+  explicit PathPursuit(std::vector<Vec2> path) : path_(std::move(path)) {}
+
+  [[nodiscard]] bool empty() const { return path_.size() < 2; }
+  [[nodiscard]] const std::vector<Vec2>& points() const { return path_; }
+  [[nodiscard]] double command(const Pose& pose, double lookahead_m);
+
+ private:
+  std::vector<Vec2> path_;
+  std::size_t progress_ = 0;
+};
+
+// Keeps the UAV in the field: if flying the commanded heading for one turn radius would leave
+// the field, head for the field's centre instead.
+[[nodiscard]] double guard_field(const Field& field, const Pose& pose, double commanded_rad,
+                                 double turn_radius_m);
+
+}  // namespace uavca

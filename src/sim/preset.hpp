@@ -1,0 +1,31 @@
+#pragma once
+// A preset: every parameter of a run but the planner's own. `thesis` is the default; any
+// parameter can then be changed by name (`--set lookahead_s=20`).
+#include <span>
+#include <string>
+#include <vector>
+
+#include "detect/conflict_detector.hpp"
+#include "sim/sim_params.hpp"
+#include "world/generator.hpp"
+
+namespace uavca {
+
+struct Preset {
+  std::string name = "thesis";
+  WorldDefaults world;
+  DetectParams detect;
+  SimParams sim;
+  GeneratorParams generator;
+
+  // Applies one override if it names a parameter of the preset; false if it names none (it may
+  // be a planner's). A bad value throws InputError naming the key.
+  bool apply(const ParamOverride& o);
+  [[nodiscard]] std::vector<ParamInfo> describe() const;
+};
+
+[[nodiscard]] std::vector<std::string> preset_names();
+// Throws InputError for an unknown name.
+[[nodiscard]] Preset preset_by_name(std::string_view name);
+
+}  // namespace uavca

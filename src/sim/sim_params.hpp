@@ -1,0 +1,38 @@
+#pragma once
+// Parameters of the simulation loop and of the world a scenario leaves unsaid (SPEC 1, 5).
+#include "core/params.hpp"
+
+namespace uavca {
+
+enum class CrashRule {
+  kDistance,  // closer than crash_distance_m at any moment, between ticks included
+  kCell,      // the thesis's grid rule: same cell at a decision step, or swapping cells
+};
+
+struct SimParams {
+  double tick_s = 0.1;   // integration step: turn-rate-limited arcs are flown, not jumped
+  double step_s = 1.0;   // decision step: detection and planning ("one cell per second")
+  double acceptance_radius_m = 10.0;
+  // Three wingspans of the Easy Star (3 x 1.37 m): the thesis's "within thrice the wingspan".
+  double crash_distance_m = 4.11;
+  int crash_rule = int(CrashRule::kDistance);
+  double max_time_s = 600.0;  // a run stops here even if missions are unfinished
+  // Pure pursuit on a planned path: the UAV aims this far ahead along it, so that a path of
+  // 5 m cells with 45 degree corners is flown as a smooth turn-rate-limited curve.
+  double path_lookahead_m = 10.0;
+
+  [[nodiscard]] CrashRule crash() const { return CrashRule(crash_rule); }
+  [[nodiscard]] static const ParamTable<SimParams>& table();
+};
+
+// What a scenario file may leave out, and the generator's field and UAVs.
+struct WorldDefaults {
+  double field_size_m = 500.0;
+  double cell_m = 5.0;
+  double speed_mps = 5.0;
+  double max_turn_rate_dps = 22.0;
+
+  [[nodiscard]] static const ParamTable<WorldDefaults>& table();
+};
+
+}  // namespace uavca

@@ -1,0 +1,30 @@
+#pragma once
+// The simulation loop. Every decision step (1 s) each UAV's detector looks at one snapshot of
+// the airspace and, while avoiding, its planner is asked for a path; then every tick (0.1 s)
+// all UAVs fly from the same old state, and only then are crashes and waypoints checked (the
+// two phases of RVO2's doStep). The simulator knows planners only through PathPlanner.
+#include <optional>
+#include <string>
+
+#include "plan/planner.hpp"
+#include "sim/metrics.hpp"
+#include "sim/preset.hpp"
+#include "sim/trace.hpp"
+#include "world/scenario.hpp"
+
+namespace uavca {
+
+struct SimOptions {
+  std::string planner_name;
+  bool record_trace = false;
+};
+
+struct RunOutput {
+  RunMetrics metrics;
+  std::optional<Trace> trace;
+};
+
+[[nodiscard]] RunOutput simulate(const Scenario& scenario, const Preset& preset,
+                                 const PlannerFactory& make_planner, const SimOptions& options);
+
+}  // namespace uavca

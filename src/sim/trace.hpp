@@ -1,0 +1,34 @@
+#pragma once
+// Every UAV's flown trajectory, tick by tick, and the plans it was handed: what the trace file
+// (docs/trace-format.md), the plots and the replay viewer read.
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+#include "core/vec2.hpp"
+
+namespace uavca {
+
+enum class UavPhase { kCruise, kAvoiding, kCrashed, kDone };
+[[nodiscard]] std::string_view to_string(UavPhase phase);
+
+struct TraceSample {
+  double time_s = 0.0;
+  Vec2 position_m;
+  double heading_rad = 0.0;
+  UavPhase phase = UavPhase::kCruise;
+};
+
+struct TracePlan {
+  double time_s = 0.0;
+  std::size_t uav = 0;
+  std::vector<Vec2> path_m;  // from the UAV's position at time_s to its goal
+};
+
+struct Trace {
+  double tick_s = 0.1;
+  std::vector<std::vector<TraceSample>> samples;  // per UAV, in scenario order
+  std::vector<TracePlan> plans;
+};
+
+}  // namespace uavca

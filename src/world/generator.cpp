@@ -1,0 +1,87 @@
+#include "world/generator.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/angle.hpp"
+#include "core/rng.hpp"
+
+namespace uavca {
+
+const ParamTable<GeneratorParams>& GeneratorParams::table() {
+  static const auto t = [] {
+    ParamTable<GeneratorParams> p;
+    p.real("leg_m", &GeneratorParams::leg_m, "m", 1, 1e5, "distance from a waypoint to the next")
+        .integer("waypoints_per_uav", &GeneratorParams::waypoints_per_uav, "", 1, 1000,
+                 "waypoints in each generated mission")
+        .integer("direction_tries", &GeneratorParams::direction_tries, "", 1, 1000,
+                 "random directions tried to keep a waypoint in the field, then toward the centre")
+        .real("edge_margin_m", &GeneratorParams::edge_margin_m, "m", 0, 1e5,
+              "starts and waypoints are drawn at least this far inside the field")
+        .real("min_start_separation_m", &GeneratorParams::min_start_separation_m, "m", 0, 1e5,
+              "minimum distance between generated starts (0 = the bare draw)")
+        .integer("start_tries", &GeneratorParams::start_tries, "", 1, 1000000,
+                 "draws of a start before the separation rule gives up");
+    return p;
+  }();
+  return t;
+}
+
+namespace {
+
+// Points are kept to the millimetre, so that a scenario written to a file and read back is the
+// scenario that was generated, bit for bit.
+Vec2 to_mm(Vec2 p) { return {std::round(p.x * 1000.0) / 1000.0, std::round(p.y * 1000.0) / 1000.0}; }
+
+bool inside(Vec2 p, double lo, double hi) {
+  return p.x >= lo && p.y >= lo && p.x <= hi && p.y <= hi;
+}
+
+}  // namespace
+
+Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_count,
+                           std::uint64_t seed, const GeneratorParams& params) {
+  Rng rng(seed);
+  Scenario scenario{field, {}};
+  // A margin wider than half the field would leave nowhere to draw; shrink it.
+  const double margin = std::min(params.edge_margin_m, 0.25 * field.size_m);
+  const double lo = margin;
+  const double hi = field.size_m - margin;
+  const Vec2 centre{0.5 * field.size_m, 0.5 * field.size_m};
+
+  for (int n = 0; n < uav_count; ++n) {
+    UavMission uav;
+    uav.id = "u";
+    uav.id += std::to_string(n);
+    uav.spec = spec;
+    for (int attempt = 0; attempt < params.start_tries; ++attempt) {
+      uav.start = to_mm({rng.uniform(lo, hi), rng.uniform(lo, hi)});
+      bool clear = true;
+      for (const auto& other : scenario.uavs) {
+        if (distance(other.start, uav.start) < params.min_start_separation_m) clear = false;
+      }
+      if (clear) break;
+    }
+    Vec2 from = uav.start;
+    for (int w = 0; w < params.waypoints_per_uav; ++w) {
+      Vec2 next = from;
+      bool found = false;
+      for (int t = 0; t < params.direction_tries && !found; ++t) {
+        next = to_mm(from + heading_unit(rng.uniform(0.0, 2.0 * kPi)) * params.leg_m);
+        found = inside(next, lo, hi);
+      }
+      if (!found) {
+        // Every random direction left the field: head for the centre, which always stays in.
+        const Vec2 to_centre = centre - from;
+        const double d = norm(to_centre);
+        next = to_mm(d > params.leg_m ? from + to_centre * (params.leg_m / d) : centre);
+      }
+      uav.waypoints.push_back(next);
+      from = next;
+    }
+    scenario.uavs.push_back(std::move(uav));
+  }
+  return scenario;
+}
+
+}  // namespace uavca
