@@ -9,8 +9,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <queue>
-#include <unordered_map>
 #include <vector>
+
+#include "plan/node_table.hpp"
 
 namespace uavca {
 
@@ -53,14 +54,12 @@ template <SearchSpace S>
   SearchResult<State> result;
   std::vector<Node> nodes;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-  std::unordered_map<std::uint64_t, double> best_g;  // cheapest g seen per key
-  std::unordered_map<std::uint64_t, bool> closed;
-  best_g.reserve(4 * node_budget + 16);
-  closed.reserve(node_budget + 16);
+  NodeTable seen(std::min<std::size_t>(4 * node_budget, 1u << 20));
+  nodes.reserve(std::min<std::size_t>(3 * node_budget, 1u << 20));
   std::uint64_t order = 0;
 
   nodes.push_back({start, 0.0, -1});
-  best_g[space.key(start)] = 0.0;
+  seen.at(space.key(start)).best_g = 0.0;
   open.push({space.heuristic(start), order++, 0});
 
   while (!open.empty()) {
@@ -71,7 +70,11 @@ template <SearchSpace S>
     const double g = nodes[top.node].g;
     const std::uint64_t key = space.key(current);
     // 2) skip stale copies of a node already expanded
-    if (!closed.emplace(key, true).second) continue;
+    {
+      NodeTable::Entry& entry = seen.at(key);
+      if (entry.closed) continue;
+      entry.closed = true;
+    }
     // 3) the goal: walk the parents back
     if (space.is_goal(current)) {
       result.outcome = SearchOutcome::kFound;
@@ -88,14 +91,10 @@ template <SearchSpace S>
     // 4) expand: push each successor that improves on what is known of it
     ++result.nodes_expanded;
     space.for_each_successor(current, [&](const State& next, double step_cost) {
-      const std::uint64_t next_key = space.key(next);
-      if (closed.contains(next_key)) return;
+      NodeTable::Entry& entry = seen.at(space.key(next));
       const double next_g = g + step_cost;
-      auto [it, inserted] = best_g.try_emplace(next_key, next_g);
-      if (!inserted) {
-        if (it->second <= next_g) return;
-        it->second = next_g;
-      }
+      if (entry.closed || entry.best_g <= next_g) return;
+      entry.best_g = next_g;
       nodes.push_back({next, next_g, std::int64_t(top.node)});
       open.push({next_g + space.heuristic(next), order++, nodes.size() - 1});
     });

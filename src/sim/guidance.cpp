@@ -51,9 +51,49 @@ double PathPursuit::command(const Pose& pose, double lookahead_m) {
 
 double guard_field(const Field& field, const Pose& pose, double commanded_rad,
                    double turn_radius_m) {
-  const Vec2 ahead = pose.position + heading_unit(commanded_rad) * turn_radius_m;
-  if (field.contains(ahead)) return commanded_rad;
-  return heading_to(pose, {0.5 * field.size_m, 0.5 * field.size_m});
+  // A few metres beyond the turn radius: the guard acts at tick boundaries, 0.5 m apart.
+  constexpr double kSlack_m = 3.0;
+  const double reach = turn_radius_m + kSlack_m;
+  const Vec2 p = pose.position;
+  std::vector<Vec2> walls;  // inward normals of the walls within reach
+  if (p.x < reach) walls.push_back({1, 0});
+  if (field.size_m - p.x < reach) walls.push_back({-1, 0});
+  if (p.y < reach) walls.push_back({0, 1});
+  if (field.size_m - p.y < reach) walls.push_back({0, -1});
+  if (walls.empty()) return commanded_rad;
+  Vec2 inward;
+  for (const Vec2 n : walls) inward += n;
+  inward = inward / norm(inward);
+
+  // Along the wall, leaning a little inward: in a corner, away from the other wall; elsewhere
+  // the way closest to `u`.
+  const auto along = [&](Vec2 n, Vec2 u) {
+    Vec2 t{n.y, -n.x};
+    if (walls.size() > 1 ? dot(t, inward) < 0.0 : dot(t, u) < 0.0) t = -t;
+    return heading_of(t + n * 0.5);
+  };
+  // The wall that `u` heads at most directly, if it heads at any.
+  const auto approached = [&](Vec2 u) -> const Vec2* {
+    const Vec2* worst = nullptr;
+    for (const Vec2& n : walls) {
+      if (dot(u, n) < 0.0 && (worst == nullptr || dot(u, n) < dot(u, *worst))) worst = &n;
+    }
+    return worst;
+  };
+  const Vec2 current = heading_unit(pose.heading_rad);
+  if (const Vec2* n = approached(current)) return along(*n, current);
+  const Vec2 commanded = heading_unit(commanded_rad);
+  if (const Vec2* n = approached(commanded)) return along(*n, commanded);
+  // The kinematics turn the short way; if that sweeps through "outward", go round inward.
+  const double turn = wrap_pi(commanded_rad - pose.heading_rad);
+  for (const Vec2 n : walls) {
+    const double to_outward = wrap_pi(heading_of(-n) - pose.heading_rad);
+    if ((turn > 0.0 && to_outward > 0.0 && to_outward < turn) ||
+        (turn < 0.0 && to_outward < 0.0 && to_outward > turn)) {
+      return heading_of(inward);
+    }
+  }
+  return commanded_rad;
 }
 
 }  // namespace uavca

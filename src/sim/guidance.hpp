@@ -29,8 +29,10 @@ class PathPursuit {
   std::size_t progress_ = 0;
 };
 
-// Keeps the UAV in the field: if flying the commanded heading for one turn radius would leave
-// the field, head for the field's centre instead.
+// Keeps the UAV in the field. Within one turn radius (plus a few metres) of the edge a UAV
+// heading out, or asked to, flies along the edge instead (a UAV heading straight at the edge
+// needs one turn radius to come about), and a turn that would sweep through the outward
+// direction is made the other way round. Elsewhere the command passes unchanged.
 [[nodiscard]] double guard_field(const Field& field, const Pose& pose, double commanded_rad,
                                  double turn_radius_m);
 

@@ -26,6 +26,9 @@ struct AstarParams {
   // Dangerous grids: cells within this Chebyshev distance of an intruder's predicted cell are
   // blocked (0 = the intruder's own cell, as the thesis).
   int danger_radius_cells = 0;
+  // Cells this close to the field's edge are left out of the search (but for the goal's): a
+  // path along the edge cannot be flown without leaving the field (turn radius 13 m).
+  int edge_margin_cells = 3;
   // Expanded nodes before the search gives up and the UAV falls back.
   int node_budget = 5000;
 

@@ -1,5 +1,6 @@
 #include "planners/astar/astar_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -33,6 +34,8 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
     }
     p.integer("danger_radius_cells", &AstarParams::danger_radius_cells, "cells", 0, 100,
               "cells this close to an intruder's predicted cell are blocked")
+        .integer("edge_margin_cells", &AstarParams::edge_margin_cells, "cells", 0, 1000,
+                 "cells this close to the field's edge are not searched (but the goal)")
         .integer("node_budget", &AstarParams::node_budget, "nodes", 1, 100000000,
                  "expanded nodes before the search gives up (fallback)");
     return p;
@@ -80,15 +83,21 @@ class SpaceTimeGrid {
 
   [[nodiscard]] bool is_goal(const State& s) const { return s.cell == goal_; }
 
+  // Inside the edge margin only the goal, and cells no nearer the edge than the start (a UAV
+  // already in the margin must be able to leave it).
+  [[nodiscard]] bool searchable(Cell c) const {
+    return c == goal_ || (field_.in_grid(c) && edge_depth(c) >= min_depth_);
+  }
+  [[nodiscard]] int edge_depth(Cell c) const {
+    return std::min({c.ix, c.iy, cells_ - 1 - c.ix, cells_ - 1 - c.iy});
+  }
+  void set_start(Cell start) { min_depth_ = std::min(params_.edge_margin_cells, edge_depth(start)); }
+
   [[nodiscard]] double heuristic(const State& s) const {
-    const int step = step_of(s);
-    intruders_.clear();
-    for (std::size_t i = 0; i < danger_.intruder_count(); ++i) {
-      if (const auto c = danger_.cell_at(i, step)) intruders_.push_back({*c, danger_.velocity(i)});
-    }
+    const auto intruders = danger_.at(step_of(s));
     return kind_ == HeuristicKind::kConservative
-               ? conservative_heuristic(s.cell, s.heading, goal_, intruders_, params_)
-               : aggressive_heuristic(s.cell, goal_, intruders_, cells_, params_);
+               ? conservative_heuristic(s.cell, s.heading, goal_, intruders, params_)
+               : aggressive_heuristic(s.cell, goal_, intruders, cells_, params_);
   }
 
   // Straight first, then the right turn, then the left: a fixed order, and one that settles
@@ -100,7 +109,7 @@ class SpaceTimeGrid {
       const int heading = (s.heading + turn + kHeadings) % kHeadings;
       const Cell off = heading_offset(heading);
       const Cell next{s.cell.ix + off.ix, s.cell.iy + off.iy};
-      if (!field_.in_grid(next)) continue;
+      if (!searchable(next)) continue;
       const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
       const State n{next, heading, s.elapsed_s + length_cells * field_.cell_m / speed_mps_};
       const int to_step = step_of(n);
@@ -118,7 +127,7 @@ class SpaceTimeGrid {
   HeuristicKind kind_;
   const AstarParams& params_;
   int cells_;
-  mutable std::vector<IntruderAtStep> intruders_;  // scratch, reused per call
+  int min_depth_ = 0;
 };
 
 int nearest_heading_index(double heading_rad) {
@@ -131,10 +140,10 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
   const DangerGrid danger(field, request.intruders, request.step_s, params_.danger_radius_cells);
   const Cell goal = field.cell_of(request.goal_m);
-  const SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_,
-                            params_);
+  SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
                              nearest_heading_index(request.own.heading_rad), 0.0};
+  space.set_start(start.cell);
   const auto search = best_first_search(space, start, std::size_t(params_.node_budget));
 
   PlanResult result;

@@ -1,7 +1,9 @@
 #pragma once
 // Dangerous grids (thesis 3.3.2): the map rebuilt at each time step from the intruders'
 // predicted positions (constant velocity from their last movement). At time step k an
-// intruder's predicted cell is blocked, and so is a move that swaps cells with it.
+// intruder's predicted cell is blocked, and so is a move that swaps cells with it. The
+// predictions of a step are computed once, the first time the search reaches that step.
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <vector>
@@ -11,6 +13,12 @@
 
 namespace uavca {
 
+// An intruder as the search sees it at one time step.
+struct IntruderAtStep {
+  Cell cell;
+  Vec2 velocity_mps;
+};
+
 class DangerGrid {
  public:
   DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
@@ -18,7 +26,8 @@ class DangerGrid {
 
   [[nodiscard]] std::size_t intruder_count() const { return intruders_.size(); }
   [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;
-  [[nodiscard]] Vec2 velocity(std::size_t intruder) const { return intruders_[intruder].velocity_mps; }
+  // The intruders predicted inside the field at `step` (one predicted outside is gone).
+  [[nodiscard]] std::span<const IntruderAtStep> at(int step) const;
   // The intruder's predicted cell at `step`; none once it is predicted outside the field.
   [[nodiscard]] std::optional<Cell> cell_at(std::size_t intruder, int step) const;
   // Blocked: some intruder is predicted within the danger radius of `cell` at `step`.
@@ -27,10 +36,15 @@ class DangerGrid {
   [[nodiscard]] bool swaps(Cell from, int step_from, Cell to, int step_to) const;
 
  private:
+  // Cells of every intruder at a step; ix = -1 marks one predicted outside the field.
+  const std::vector<IntruderAtStep>& cells_at(int step) const;
+
   Field field_;
   std::vector<Track> intruders_;
   double step_s_;
   int radius_cells_;
+  mutable std::vector<std::vector<IntruderAtStep>> by_step_all_;      // one entry per intruder
+  mutable std::vector<std::vector<IntruderAtStep>> by_step_present_;  // only those in the field
 };
 
 }  // namespace uavca

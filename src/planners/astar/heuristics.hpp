@@ -6,15 +6,10 @@
 
 #include "core/vec2.hpp"
 #include "planners/astar/astar_params.hpp"
+#include "planners/astar/danger_grid.hpp"
 #include "world/field.hpp"
 
 namespace uavca {
-
-// An intruder as a heuristic sees it at the node's time step.
-struct IntruderAtStep {
-  Cell cell;
-  Vec2 velocity_mps;
-};
 
 // The 8 headings of the search, clockwise from north: N, NE, E, SE, S, SW, W, NW.
 [[nodiscard]] Cell heading_offset(int heading_index);
