@@ -177,19 +177,21 @@ std::string scenario_to_json(const Scenario& scenario) {
   json doc;
   doc["field"] = {{"size_m", scenario.field.size_m}, {"cell_m", scenario.field.cell_m}};
   const UavSpec common = scenario.uavs.empty() ? UavSpec{} : scenario.uavs.front().spec;
-  doc["uav"] = {{"speed_mps", common.speed_mps},
-                {"max_turn_rate_dps", rad_to_deg(common.max_turn_rate_rad_s)}};
-  // Millimetres are the precision of a generated point; rounding keeps files readable.
+  // Millimetres are the precision of a generated point; rounding keeps files readable. Degrees
+  // are rounded where radians cannot hold them exactly (22 deg/s is 21.999999999999996 back).
   const auto mm = [](double v) { return std::round(v * 1000.0) / 1000.0; };
+  const auto deg = [](double rad) { return std::round(rad_to_deg(rad) * 1e9) / 1e9; };
+  doc["uav"] = {{"speed_mps", common.speed_mps},
+                {"max_turn_rate_dps", deg(common.max_turn_rate_rad_s)}};
   json uavs = json::array();
   for (const auto& m : scenario.uavs) {
     json u;
     u["id"] = m.id;
     u["start"] = {mm(m.start.x), mm(m.start.y)};
-    if (m.heading_rad) u["heading_deg"] = rad_to_deg(*m.heading_rad);
+    if (m.heading_rad) u["heading_deg"] = deg(*m.heading_rad);
     if (m.spec.speed_mps != common.speed_mps) u["speed_mps"] = m.spec.speed_mps;
     if (m.spec.max_turn_rate_rad_s != common.max_turn_rate_rad_s) {
-      u["max_turn_rate_dps"] = rad_to_deg(m.spec.max_turn_rate_rad_s);
+      u["max_turn_rate_dps"] = deg(m.spec.max_turn_rate_rad_s);
     }
     json wps = json::array();
     for (const Vec2 w : m.waypoints) wps.push_back({mm(w.x), mm(w.y)});

@@ -8,6 +8,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <vector>
 
@@ -30,7 +31,9 @@ enum class SearchOutcome { kFound, kExhausted, kBudgetExhausted };
 template <class State>
 struct SearchResult {
   SearchOutcome outcome = SearchOutcome::kExhausted;
-  std::vector<State> path;  // start first, goal last; empty unless found
+  // Start first, goal last. When no goal was reached: the path to the expanded node of least
+  // heuristic, the most promising partial path (each of its moves passed the validity checks).
+  std::vector<State> path;
   std::size_t nodes_expanded = 0;
 };
 
@@ -54,9 +57,17 @@ template <SearchSpace S>
   SearchResult<State> result;
   std::vector<Node> nodes;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-  NodeTable seen(std::min<std::size_t>(4 * node_budget, 1u << 20));
-  nodes.reserve(std::min<std::size_t>(3 * node_budget, 1u << 20));
+  NodeTable seen(std::min<std::size_t>(node_budget, 2048));
+  nodes.reserve(std::min<std::size_t>(node_budget, 4096));
   std::uint64_t order = 0;
+  std::size_t most_promising = 0;
+  double least_h = std::numeric_limits<double>::infinity();
+  const auto path_to = [&](std::size_t node) {
+    for (std::int64_t i = std::int64_t(node); i >= 0; i = nodes[std::size_t(i)].parent) {
+      result.path.push_back(nodes[std::size_t(i)].state);
+    }
+    std::reverse(result.path.begin(), result.path.end());
+  };
 
   nodes.push_back({start, 0.0, -1});
   seen.at(space.key(start)).best_g = 0.0;
@@ -78,15 +89,17 @@ template <SearchSpace S>
     // 3) the goal: walk the parents back
     if (space.is_goal(current)) {
       result.outcome = SearchOutcome::kFound;
-      for (std::int64_t i = std::int64_t(top.node); i >= 0; i = nodes[std::size_t(i)].parent) {
-        result.path.push_back(nodes[std::size_t(i)].state);
-      }
-      std::reverse(result.path.begin(), result.path.end());
+      path_to(top.node);
       return result;
     }
     if (result.nodes_expanded >= node_budget) {
       result.outcome = SearchOutcome::kBudgetExhausted;
+      path_to(most_promising);
       return result;
+    }
+    if (const double h = top.f - g; top.node != 0 && h < least_h) {
+      least_h = h;
+      most_promising = top.node;
     }
     // 4) expand: push each successor that improves on what is known of it
     ++result.nodes_expanded;
@@ -100,6 +113,7 @@ template <SearchSpace S>
     });
   }
   result.outcome = SearchOutcome::kExhausted;
+  path_to(most_promising);
   return result;
 }
 

@@ -44,7 +44,9 @@ enum class PlanStatus {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kKeepRoute;
-  // Points to fly through, in order, ending at the goal; the first is the UAV's next point.
+  // Points to fly through, in order; the first is the UAV's next point. A plan ends at the
+  // goal. A fallback may carry a partial path that is safe as far as it goes (the search's most
+  // promising one); with none, the UAV keeps its last plan, or flies its mission.
   std::vector<Vec2> path_m;
   std::size_t nodes_expanded = 0;
 };

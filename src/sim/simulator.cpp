@@ -163,18 +163,19 @@ class Run {
       ++f.outcome.planner_calls;
       metrics_.nodes_expanded += std::int64_t(result.nodes_expanded);
 
-      if (result.status == PlanStatus::kPlanned) {
+      if (is_fallback(result.status)) {
+        ++metrics_.fallbacks;
+        ++f.outcome.fallbacks;
+      }
+      if (result.status == PlanStatus::kKeepRoute) {
+        f.pursuit = PathPursuit();
+      } else if (!result.path_m.empty()) {
         std::vector<Vec2> path{f.pose.position};
         path.insert(path.end(), result.path_m.begin(), result.path_m.end());
         if (trace_) trace_->plans.push_back({now, airborne[a], path});
         f.pursuit = PathPursuit(std::move(path));
-      } else if (result.status == PlanStatus::kKeepRoute) {
-        f.pursuit = PathPursuit();
-      } else {
-        // Fallback: keep flying the last plan if there is one, else the mission.
-        ++metrics_.fallbacks;
-        ++f.outcome.fallbacks;
       }
+      // A fallback with no path keeps flying the last plan if there is one, else the mission.
     }
   }
 

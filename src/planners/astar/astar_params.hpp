@@ -21,8 +21,22 @@ struct AstarParams {
   // Rules of the air (thesis 3.3.3, 4.5): in a converging encounter a node that keeps the
   // intruder on its right (a left turn, crossing ahead) costs more than one keeping it left.
   double right_of_way_gain = 1.5;
-  // Aggressive heuristic, Eq. 3.5 as SPEC 4 corrects it: weight of the danger sum.
+  // Aggressive heuristic, Eq. 3.5 as SPEC 4 corrects it: weight of the danger sum against the
+  // goal distance ("about 1:1", thesis ch. 5).
   double aggressive_k = 1.0;
+  // Weight of the whole aggressive heuristic against the flown length G (1: F = G + H as the
+  // thesis's Eq. 3.3).
+  double aggressive_weight = 1.0;
+  // Not a rule of the air (the aggressive heuristic has none, thesis 4.4) but a tie-break: a
+  // node ahead of an intruder with it on the right costs this much more, so that two UAVs whose
+  // searches tie break the tie the same way in their own frames instead of mirroring each other
+  // (which, in a head-on encounter, has both turn the same way in the world frame).
+  double aggressive_tie_break = 0.05;
+  // Each intruder's distance in the danger sum is capped here. Uncapped, an intruder flying
+  // away makes H fall with time alone, and a space-time search then prefers flying loops to
+  // reaching the goal. 12 cells = 60 m, twice the conflict distance: "only the minimum
+  // requirement of safety" (thesis 3.3.3).
+  double aggressive_reach_cells = 12.0;
   // Dangerous grids: cells within this Chebyshev distance of an intruder's predicted cell are
   // blocked (0 = the intruder's own cell, as the thesis).
   int danger_radius_cells = 0;

@@ -30,7 +30,13 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
                 "extra factor when crossing ahead with the intruder on the right");
     } else {
       p.real("aggressive_k", &AstarParams::aggressive_k, "", 0, 1e6,
-             "Eq. 3.5 weight of the intruder-distance sum");
+             "Eq. 3.5 weight of the intruder-distance sum against the goal distance")
+          .real("aggressive_weight", &AstarParams::aggressive_weight, "", 0, 1e6,
+                "weight of the whole Eq. 3.5 heuristic against the flown length G")
+          .real("aggressive_reach_cells", &AstarParams::aggressive_reach_cells, "cells", 0, 1e6,
+                "cap on each intruder's distance in the Eq. 3.5 sum")
+          .real("aggressive_tie_break", &AstarParams::aggressive_tie_break, "", 0, 1e6,
+                "added per intruder ahead on the right: breaks mirror-image ties");
     }
     p.integer("danger_radius_cells", &AstarParams::danger_radius_cells, "cells", 0, 100,
               "cells this close to an intruder's predicted cell are blocked")
@@ -97,7 +103,7 @@ class SpaceTimeGrid {
     const auto intruders = danger_.at(step_of(s));
     return kind_ == HeuristicKind::kConservative
                ? conservative_heuristic(s.cell, s.heading, goal_, intruders, params_)
-               : aggressive_heuristic(s.cell, goal_, intruders, cells_, params_);
+               : aggressive_heuristic(s.cell, s.heading, goal_, intruders, cells_, params_);
   }
 
   // Straight first, then the right turn, then the left: a fixed order, and one that settles
@@ -149,16 +155,17 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   PlanResult result;
   result.nodes_expanded = search.nodes_expanded;
   switch (search.outcome) {
-    case SearchOutcome::kFound: break;
-    case SearchOutcome::kExhausted: result.status = PlanStatus::kNoPath; return result;
-    case SearchOutcome::kBudgetExhausted: result.status = PlanStatus::kBudgetExhausted; return result;
+    case SearchOutcome::kFound: result.status = PlanStatus::kPlanned; break;
+    case SearchOutcome::kExhausted: result.status = PlanStatus::kNoPath; break;
+    case SearchOutcome::kBudgetExhausted: result.status = PlanStatus::kBudgetExhausted; break;
   }
-  result.status = PlanStatus::kPlanned;
-  // The UAV's own cell is where it is now; the goal cell's centre gives way to the waypoint.
-  for (std::size_t i = 1; i + 1 < search.path.size(); ++i) {
+  // The UAV's own cell is where it is now. A found path ends at the waypoint itself; a partial
+  // one (fallback) at the most promising cell the search reached.
+  const std::size_t last = search.path.size() - (result.status == PlanStatus::kPlanned ? 1 : 0);
+  for (std::size_t i = 1; i < last; ++i) {
     result.path_m.push_back(field.center_of(search.path[i].cell));
   }
-  result.path_m.push_back(request.goal_m);
+  if (result.status == PlanStatus::kPlanned) result.path_m.push_back(request.goal_m);
   return result;
 }
 

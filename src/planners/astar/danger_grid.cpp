@@ -1,6 +1,7 @@
 #include "planners/astar/danger_grid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace uavca {
@@ -16,35 +17,26 @@ Vec2 DangerGrid::position_at(std::size_t i, int step) const {
   return intruders_[i].position_m + intruders_[i].velocity_mps * (step * step_s_);
 }
 
-const std::vector<IntruderAtStep>& DangerGrid::cells_at(int step) const {
+std::span<const IntruderAtStep> DangerGrid::at(int step) const {
   const auto k = std::size_t(std::max(step, 0));
-  while (by_step_all_.size() <= k) {
-    const int s = int(by_step_all_.size());
-    std::vector<IntruderAtStep> all, present;
-    all.reserve(intruders_.size());
+  while (by_step_.size() <= k) {
+    const int s = int(by_step_.size());
+    std::vector<IntruderAtStep> cells;
+    cells.reserve(intruders_.size());
     for (std::size_t i = 0; i < intruders_.size(); ++i) {
       const Vec2 p = position_at(i, s);
-      IntruderAtStep at{{-1, -1}, intruders_[i].velocity_mps};
-      if (field_.contains(p)) {
-        at.cell = field_.cell_of(p);
-        present.push_back(at);
-      }
-      all.push_back(at);
+      // Not clamped to the grid: outside the field a cell matches no node of the search.
+      cells.push_back({{int(std::floor(p.x / field_.cell_m)), int(std::floor(p.y / field_.cell_m))},
+                       intruders_[i].velocity_mps});
     }
-    by_step_all_.push_back(std::move(all));
-    by_step_present_.push_back(std::move(present));
+    by_step_.push_back(std::move(cells));
   }
-  return by_step_all_[k];
-}
-
-std::span<const IntruderAtStep> DangerGrid::at(int step) const {
-  cells_at(step);
-  return by_step_present_[std::size_t(std::max(step, 0))];
+  return by_step_[k];
 }
 
 std::optional<Cell> DangerGrid::cell_at(std::size_t i, int step) const {
-  const Cell c = cells_at(step)[i].cell;
-  if (c.ix < 0) return std::nullopt;
+  const Cell c = at(step)[i].cell;
+  if (!field_.in_grid(c)) return std::nullopt;
   return c;
 }
 
@@ -59,10 +51,10 @@ bool DangerGrid::blocked(Cell cell, int step) const {
 }
 
 bool DangerGrid::swaps(Cell from, int step_from, Cell to, int step_to) const {
-  const auto& before = cells_at(step_from);
-  const auto& after = cells_at(step_to);
+  const auto before = at(step_from);
+  const auto after = at(step_to);
   for (std::size_t i = 0; i < intruders_.size(); ++i) {
-    if (before[i].cell.ix >= 0 && before[i].cell == to && after[i].cell == from) return true;
+    if (before[i].cell == to && after[i].cell == from) return true;
   }
   return false;
 }

@@ -26,7 +26,9 @@ class DangerGrid {
 
   [[nodiscard]] std::size_t intruder_count() const { return intruders_.size(); }
   [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;
-  // The intruders predicted inside the field at `step` (one predicted outside is gone).
+  // Every intruder at `step`. A cell may lie outside the grid: an intruder predicted to have
+  // left the field still counts in the heuristics (were it dropped, H would fall by its whole
+  // term the moment it left, and the search would be rewarded for flying loops until then).
   [[nodiscard]] std::span<const IntruderAtStep> at(int step) const;
   // The intruder's predicted cell at `step`; none once it is predicted outside the field.
   [[nodiscard]] std::optional<Cell> cell_at(std::size_t intruder, int step) const;
@@ -36,15 +38,11 @@ class DangerGrid {
   [[nodiscard]] bool swaps(Cell from, int step_from, Cell to, int step_to) const;
 
  private:
-  // Cells of every intruder at a step; ix = -1 marks one predicted outside the field.
-  const std::vector<IntruderAtStep>& cells_at(int step) const;
-
   Field field_;
   std::vector<Track> intruders_;
   double step_s_;
   int radius_cells_;
-  mutable std::vector<std::vector<IntruderAtStep>> by_step_all_;      // one entry per intruder
-  mutable std::vector<std::vector<IntruderAtStep>> by_step_present_;  // only those in the field
+  mutable std::vector<std::vector<IntruderAtStep>> by_step_;  // one entry per intruder
 };
 
 }  // namespace uavca

@@ -43,13 +43,24 @@ double conservative_heuristic(Cell node, int heading_index, Cell goal,
   return h;
 }
 
-double aggressive_heuristic(Cell node, Cell goal, std::span<const IntruderAtStep> intruders,
-                            int field_cells, const AstarParams& params) {
+double aggressive_heuristic(Cell node, int heading_index, Cell goal,
+                            std::span<const IntruderAtStep> intruders, int field_cells,
+                            const AstarParams& params) {
   const double goal_cells = manhattan_cells(node, goal);
-  if (intruders.empty()) return goal_cells;
+  if (intruders.empty()) return params.aggressive_weight * goal_cells;
   double spread = 0.0;
-  for (const auto& intruder : intruders) spread += manhattan_cells(intruder.cell, node);
-  return goal_cells + params.aggressive_k * (2.0 * field_cells - spread);
+  double tie_break = 0.0;
+  const Cell off = heading_offset(heading_index);
+  const Vec2 dir{double(off.ix), double(off.iy)};
+  for (const auto& intruder : intruders) {
+    spread += std::min<double>(manhattan_cells(intruder.cell, node), params.aggressive_reach_cells);
+    const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
+    if (dot(rel, intruder.velocity_mps) < 0.0 && cross(dir, rel) < 0.0) {
+      tie_break += params.aggressive_tie_break;
+    }
+  }
+  return params.aggressive_weight * (goal_cells + params.aggressive_k * (2.0 * field_cells - spread)) +
+         tie_break;
 }
 
 }  // namespace uavca

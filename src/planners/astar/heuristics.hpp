@@ -36,8 +36,11 @@ namespace uavca {
 
 // Eq. 3.5 as SPEC 4 corrects it (the printed form puts the goal distance inside the negated
 // sum, which would reward moving away from the goal):
-// H = (|X0-Xg| + |Y0-Yg|) + k (2 * fieldsize - sum_i (|Xi-X0| + |Yi-Y0|)), fieldsize in cells.
-[[nodiscard]] double aggressive_heuristic(Cell node, Cell goal,
+// H = w [ (|X0-Xg| + |Y0-Yg|) + k (2 * fieldsize - sum_i (|Xi-X0| + |Yi-Y0|)) ], fieldsize in
+// cells, w = aggressive_weight (the weight of H against G), k = aggressive_k; plus
+// aggressive_tie_break for each intruder the node is ahead of with it on the move's right. Each
+// distance in the sum is capped at aggressive_reach_cells (see AstarParams).
+[[nodiscard]] double aggressive_heuristic(Cell node, int heading_index, Cell goal,
                                           std::span<const IntruderAtStep> intruders,
                                           int field_cells, const AstarParams& params);
 

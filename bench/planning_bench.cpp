@@ -1,0 +1,89 @@
+// One A* re-plan, as the simulator asks for it while a UAV is avoiding: own UAV in the middle of
+// a 100x100 or 200x200 grid (500 m, 1000 m), its next waypoint 100 m ahead, and 1, 4 or 15
+// intruders inside the 175 m alert range flying across or toward it. Each benchmark cycles
+// through 64 seeded encounters so the numbers are an average over geometries, not one case.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "core/angle.hpp"
+#include "core/rng.hpp"
+#include "planners/registry.hpp"
+
+namespace uavca {
+namespace {
+
+struct Encounter {
+  Field field;
+  Pose own;
+  Vec2 goal;
+  std::vector<Track> intruders;
+};
+
+std::vector<Encounter> make_encounters(double field_m, int intruders) {
+  std::vector<Encounter> out;
+  for (std::uint64_t seed = 1; seed <= 64; ++seed) {
+    Rng rng(derive_seed(seed, std::uint64_t(intruders)));
+    Encounter e;
+    e.field = {field_m, 5.0};
+    const Vec2 centre{field_m / 2, field_m / 2};
+    e.own = {centre, deg_to_rad(90.0)};
+    e.goal = centre + Vec2{100.0, 0.0};
+    for (int i = 0; i < intruders; ++i) {
+      // Somewhere in the alert range, heading roughly at the own UAV's path.
+      const double range = rng.uniform(40.0, 170.0);
+      const double bearing = rng.uniform(0.0, 2 * kPi);
+      const Vec2 p = centre + heading_unit(bearing) * range;
+      const Vec2 aim = centre + Vec2{rng.uniform(0.0, 100.0), rng.uniform(-20.0, 20.0)};
+      e.intruders.push_back({p, heading_unit(heading_of(aim - p)) * 5.0});
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+void BM_AstarReplan(benchmark::State& state, const char* planner) {
+  const auto encounters = make_encounters(double(state.range(0)), int(state.range(1)));
+  const auto factory = find_planner(planner)->configure({});
+  auto p = factory();
+  std::size_t i = 0;
+  std::int64_t nodes = 0, fallbacks = 0;
+  std::vector<double> call_us;
+  for (auto _ : state) {
+    const Encounter& e = encounters[i++ % encounters.size()];
+    PlanRequest r;
+    r.field = &e.field;
+    r.own = e.own;
+    r.own_velocity_mps = heading_unit(e.own.heading_rad) * 5.0;
+    r.goal_m = e.goal;
+    r.intruders = e.intruders;
+    const auto started = std::chrono::steady_clock::now();
+    const PlanResult result = p->plan(r);
+    call_us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count());
+    nodes += std::int64_t(result.nodes_expanded);
+    fallbacks += is_fallback(result.status) ? 1 : 0;
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["nodes/plan"] = benchmark::Counter(double(nodes) / double(state.iterations()));
+  state.counters["fallback_rate"] = benchmark::Counter(double(fallbacks) / double(state.iterations()));
+  // The distribution of single calls: the real-time question is the slow re-plan, not the mean.
+  std::sort(call_us.begin(), call_us.end());
+  state.counters["p50_us"] = call_us[call_us.size() / 2];
+  state.counters["p99_us"] = call_us[std::min(call_us.size() - 1, call_us.size() * 99 / 100)];
+}
+
+void replan_args(benchmark::internal::Benchmark* b) {
+  for (const int field : {500, 1000}) {
+    for (const int intruders : {1, 4, 15}) b->Args({field, intruders});
+  }
+  b->ArgNames({"field_m", "intruders"})->Unit(benchmark::kMicrosecond);
+}
+
+BENCHMARK_CAPTURE(BM_AstarReplan, conservative, "astar-conservative")->Apply(replan_args);
+BENCHMARK_CAPTURE(BM_AstarReplan, aggressive, "astar-aggressive")->Apply(replan_args);
+
+}  // namespace
+}  // namespace uavca

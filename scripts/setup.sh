@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what uavca needs from Debian's packages (nothing else is downloaded) and builds it
+# into build/. Safe to run again: packages already present are not fetched twice.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  cmake ninja-build g++            # the toolchain
+  nlohmann-json3-dev libcli11-dev  # scenario/result JSON, the command line
+  libgtest-dev libgmock-dev        # tests
+  libbenchmark-dev                 # benchmarks
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+build_type=${UAVCA_BUILD_TYPE:-Release}
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" ${UAVCA_CMAKE_ARGS:-} >/dev/null
+cmake --build build --parallel "$(nproc)"

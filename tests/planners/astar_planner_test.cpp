@@ -1,0 +1,232 @@
+// The space-time A* planner: reaches the goal, avoids the dangerous grids in space and time,
+// and reports budget exhaustion and no path as statuses.
+#include "planners/astar/astar_planner.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <optional>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/angle.hpp"
+#include "world/field.hpp"
+
+namespace uavca {
+namespace {
+
+const Field kField{500.0, 5.0};
+
+struct Setup {
+  Vec2 own_m;
+  double heading_rad;
+  Vec2 goal_m;
+  std::vector<Track> intruders;
+};
+
+PlanRequest request_of(const Setup& s) {
+  PlanRequest r;
+  r.field = &kField;
+  r.now_s = 0.0;
+  r.step_s = 1.0;
+  r.own = {s.own_m, s.heading_rad};
+  r.spec = UavSpec{};
+  r.own_velocity_mps = heading_unit(s.heading_rad) * r.spec.speed_mps;
+  r.goal_m = s.goal_m;
+  r.intruders = s.intruders;
+  return r;
+}
+
+// A path point with the cell it stands for and its time step (arc length / speed, rounded).
+struct Visit {
+  Cell cell;
+  int step;
+};
+
+// Rebuilds the search's (cell, step) sequence from a plan that starts at the centre of the UAV's
+// cell: every point but the last is a cell centre; the last is the goal, in the goal's cell.
+std::vector<Visit> visits_of(const PlanRequest& r, const PlanResult& plan) {
+  std::vector<Visit> out;
+  const Cell start = kField.cell_of(r.own.position);
+  out.push_back({start, 0});
+  Vec2 prev = kField.center_of(start);
+  double arc_m = 0.0;
+  for (std::size_t i = 0; i < plan.path_m.size(); ++i) {
+    const Cell c = kField.cell_of(plan.path_m[i]);
+    const Vec2 centre = kField.center_of(c);
+    arc_m += distance(prev, centre);
+    prev = centre;
+    out.push_back({c, int(std::lround(arc_m / r.spec.speed_mps / r.step_s))});
+  }
+  return out;
+}
+
+std::optional<Cell> intruder_cell(const Track& t, int step, double step_s) {
+  const Vec2 p = t.position_m + t.velocity_mps * (step * step_s);
+  if (!kField.contains(p)) return std::nullopt;
+  return kField.cell_of(p);
+}
+
+// The path's structure: 8-neighbour moves turning at most 45 degrees at a time, from the
+// UAV's heading rounded to the nearest of the 8.
+void expect_grid_moves(const PlanRequest& r, const std::vector<Visit>& v) {
+  int heading = int(std::lround(wrap_two_pi(r.own.heading_rad) / (kPi / 4))) % 8;
+  for (std::size_t i = 1; i < v.size(); ++i) {
+    const int dx = v[i].cell.ix - v[i - 1].cell.ix, dy = v[i].cell.iy - v[i - 1].cell.iy;
+    ASSERT_LE(std::max(std::abs(dx), std::abs(dy)), 1) << "point " << i;
+    ASSERT_FALSE(dx == 0 && dy == 0) << "point " << i;
+    const int h = int(std::lround(wrap_two_pi(std::atan2(dx, dy)) / (kPi / 4))) % 8;
+    const int turn = ((h - heading) % 8 + 8) % 8;
+    EXPECT_TRUE(turn == 0 || turn == 1 || turn == 7) << "point " << i << " turn " << turn;
+    heading = h;
+  }
+}
+
+void expect_avoids(const PlanRequest& r, const std::vector<Visit>& v, int radius_cells = 0) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (const Track& t : r.intruders) {
+      const auto c = intruder_cell(t, v[i].step, r.step_s);
+      if (!c) continue;
+      const bool blocked = std::abs(c->ix - v[i].cell.ix) <= radius_cells &&
+                           std::abs(c->iy - v[i].cell.iy) <= radius_cells;
+      EXPECT_FALSE(blocked) << "point " << i << " cell (" << v[i].cell.ix << ", " << v[i].cell.iy
+                            << ") at step " << v[i].step;
+      if (i > 0) {
+        const auto before = intruder_cell(t, v[i - 1].step, r.step_s);
+        const bool swap = before && *before == v[i].cell && *c == v[i - 1].cell;
+        EXPECT_FALSE(swap) << "swaps cells with an intruder at point " << i;
+      }
+    }
+  }
+}
+
+class AstarBothHeuristics : public testing::TestWithParam<HeuristicKind> {};
+
+TEST_P(AstarBothHeuristics, NoIntruderFliesStraightAndEndsExactlyAtTheGoal) {
+  AstarPlanner planner(GetParam(), AstarParams{});
+  const Setup s{{102.5, 252.5}, 0.5 * kPi, {301.0, 251.0}, {}};
+  const PlanRequest r = request_of(s);
+  const PlanResult plan = planner.plan(r);
+  ASSERT_EQ(plan.status, PlanStatus::kPlanned);
+  ASSERT_FALSE(plan.path_m.empty());
+  EXPECT_EQ(plan.path_m.back(), s.goal_m);  // exactly the waypoint, not its cell's centre
+  for (std::size_t i = 0; i + 1 < plan.path_m.size(); ++i) {
+    EXPECT_EQ(plan.path_m[i].y, 252.5) << i;  // straight along the row
+  }
+  EXPECT_EQ(plan.path_m.size(), 40u);  // cells 21..59, then the goal in cell 60
+  expect_grid_moves(r, visits_of(r, plan));
+  EXPECT_GT(plan.nodes_expanded, 0u);
+}
+
+TEST_P(AstarBothHeuristics, GoalInTheOwnCellIsTheGoalPoint) {
+  AstarPlanner planner(GetParam(), AstarParams{});
+  const PlanResult plan = planner.plan(request_of({{102.5, 252.5}, 0.0, {104.0, 254.0}, {}}));
+  ASSERT_EQ(plan.status, PlanStatus::kPlanned);
+  ASSERT_EQ(plan.path_m.size(), 1u);
+  EXPECT_EQ(plan.path_m[0], (Vec2{104.0, 254.0}));
+}
+
+TEST_P(AstarBothHeuristics, HeadOnIntruderIsAvoidedInSpaceAndTime) {
+  AstarPlanner planner(GetParam(), AstarParams{});
+  // Own at cell (20, 50) flying east to cell (60, 50); the intruder at cell (40, 50) flying
+  // west at 5 m/s: its cell at step k is (40 - k, 50), the straight path's is (20 + k, 50).
+  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {-5.0, 0.0}}}};
+  const PlanRequest r = request_of(s);
+  ASSERT_EQ(intruder_cell(s.intruders[0], 10, 1.0), (Cell{30, 50}));  // they would meet at k=10
+  const PlanResult plan = planner.plan(r);
+  ASSERT_EQ(plan.status, PlanStatus::kPlanned);
+  EXPECT_EQ(plan.path_m.back(), s.goal_m);
+  const auto v = visits_of(r, plan);
+  expect_grid_moves(r, v);
+  expect_avoids(r, v);
+  bool left_the_row = false;
+  for (const auto& p : plan.path_m) left_the_row = left_the_row || p.y != 252.5;
+  EXPECT_TRUE(left_the_row);
+}
+
+TEST_P(AstarBothHeuristics, CrossingIntruderIsAvoidedInSpaceAndTime) {
+  AstarPlanner planner(GetParam(), AstarParams{});
+  // The intruder flies north up column 50 and reaches row 50 at step 30, as the UAV would.
+  const Setup s{{102.5, 252.5}, 0.5 * kPi, {352.5, 252.5}, {{{252.5, 102.5}, {0.0, 5.0}}}};
+  const PlanRequest r = request_of(s);
+  ASSERT_EQ(intruder_cell(s.intruders[0], 30, 1.0), (Cell{50, 50}));
+  const PlanResult plan = planner.plan(r);
+  ASSERT_EQ(plan.status, PlanStatus::kPlanned);
+  EXPECT_EQ(plan.path_m.back(), s.goal_m);
+  const auto v = visits_of(r, plan);
+  expect_grid_moves(r, v);
+  expect_avoids(r, v);
+}
+
+TEST_P(AstarBothHeuristics, StationaryIntruderOnThePathIsGoneAround) {
+  AstarPlanner planner(GetParam(), AstarParams{});
+  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {0.0, 0.0}}}};
+  const PlanRequest r = request_of(s);
+  const PlanResult plan = planner.plan(r);
+  ASSERT_EQ(plan.status, PlanStatus::kPlanned);
+  const auto v = visits_of(r, plan);
+  expect_avoids(r, v);
+  for (const auto& visit : v) EXPECT_FALSE(visit.cell == (Cell{40, 50}));
+}
+
+TEST_P(AstarBothHeuristics, DangerRadiusWidensTheBlockedCells) {
+  AstarParams params;
+  params.danger_radius_cells = 2;
+  AstarPlanner planner(GetParam(), params);
+  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {-5.0, 0.0}}}};
+  const PlanRequest r = request_of(s);
+  const PlanResult plan = planner.plan(r);
+  ASSERT_EQ(plan.status, PlanStatus::kPlanned);
+  expect_avoids(r, visits_of(r, plan), 2);
+}
+
+TEST_P(AstarBothHeuristics, NodeBudgetOfOneOnAFarGoalIsBudgetExhausted) {
+  AstarParams params;
+  params.node_budget = 1;
+  AstarPlanner planner(GetParam(), params);
+  const PlanResult plan = planner.plan(request_of({{102.5, 252.5}, 0.5 * kPi, {402.5, 402.5}, {}}));
+  EXPECT_EQ(plan.status, PlanStatus::kBudgetExhausted);
+  EXPECT_TRUE(is_fallback(plan.status));
+  EXPECT_TRUE(plan.path_m.empty());
+  EXPECT_LE(plan.nodes_expanded, 1u);
+}
+
+TEST_P(AstarBothHeuristics, CornerFacingOutHasNoPath) {
+  // In the south-west corner cell heading south: every move (S, SE, SW) leaves the grid.
+  AstarPlanner planner(GetParam(), AstarParams{});
+  const PlanResult plan = planner.plan(request_of({{2.5, 2.5}, kPi, {100.0, 100.0}, {}}));
+  EXPECT_EQ(plan.status, PlanStatus::kNoPath);
+  EXPECT_TRUE(is_fallback(plan.status));
+  EXPECT_TRUE(plan.path_m.empty());
+}
+
+TEST_P(AstarBothHeuristics, SameRequestSamePlan) {
+  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5},
+                {{{202.5, 252.5}, {-5.0, 0.0}}, {{252.5, 102.5}, {0.0, 5.0}}}};
+  AstarPlanner a(GetParam(), AstarParams{}), b(GetParam(), AstarParams{});
+  const PlanResult pa = a.plan(request_of(s));
+  const PlanResult pb = b.plan(request_of(s));
+  const PlanResult pa2 = a.plan(request_of(s));  // a planner keeps no state that changes it
+  ASSERT_EQ(pa.status, pb.status);
+  EXPECT_EQ(pa.path_m, pb.path_m);
+  EXPECT_EQ(pa.path_m, pa2.path_m);
+  EXPECT_EQ(pa.nodes_expanded, pb.nodes_expanded);
+}
+
+INSTANTIATE_TEST_SUITE_P(Heuristics, AstarBothHeuristics,
+                         testing::Values(HeuristicKind::kConservative, HeuristicKind::kAggressive),
+                         [](const testing::TestParamInfo<HeuristicKind>& info) {
+                           return info.param == HeuristicKind::kConservative ? "conservative"
+                                                                             : "aggressive";
+                         });
+
+TEST(PlanStatus, NamesAndFallbacks) {
+  EXPECT_EQ(to_string(PlanStatus::kPlanned), "planned");
+  EXPECT_EQ(to_string(PlanStatus::kBudgetExhausted), "budget_exhausted");
+  EXPECT_FALSE(is_fallback(PlanStatus::kPlanned));
+  EXPECT_FALSE(is_fallback(PlanStatus::kKeepRoute));
+  EXPECT_TRUE(is_fallback(PlanStatus::kNoPath));
+}
+
+}  // namespace
+}  // namespace uavca

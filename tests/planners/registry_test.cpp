@@ -1,0 +1,152 @@
+// The planner registry: names, parameters with defaults and ranges, checked configuration.
+#include "planners/registry.hpp"
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/angle.hpp"
+#include "core/error.hpp"
+
+namespace uavca {
+namespace {
+
+std::set<std::string> param_names(const PlannerEntry& e) {
+  std::set<std::string> names;
+  for (const auto& p : e.params) names.insert(p.name);
+  return names;
+}
+
+TEST(Registry, ListsTheThreePlannersInOrder) {
+  const auto& reg = planner_registry();
+  ASSERT_GE(reg.size(), 3u);
+  EXPECT_EQ(reg[0].name, "none");
+  EXPECT_EQ(reg[1].name, "astar-conservative");
+  EXPECT_EQ(reg[2].name, "astar-aggressive");
+  for (const auto& e : reg) {
+    EXPECT_FALSE(e.summary.empty()) << e.name;
+    EXPECT_FALSE(e.source.empty()) << e.name;
+    EXPECT_EQ(find_planner(e.name), &e);
+  }
+  EXPECT_EQ(find_planner("astar"), nullptr);
+  EXPECT_EQ(find_planner(""), nullptr);
+  const std::string names = planner_names();
+  for (const char* n : {"none", "astar-conservative", "astar-aggressive"}) {
+    EXPECT_NE(names.find(n), std::string::npos) << names;
+  }
+}
+
+TEST(Registry, EveryParameterHasADefaultRangeAndDoc) {
+  for (const auto& e : planner_registry()) {
+    for (const auto& p : e.params) {
+      EXPECT_FALSE(p.name.empty()) << e.name;
+      EXPECT_FALSE(p.value.empty()) << e.name << "." << p.name;
+      EXPECT_FALSE(p.range.empty()) << e.name << "." << p.name;
+      EXPECT_FALSE(p.doc.empty()) << e.name << "." << p.name;
+      EXPECT_TRUE(e.accepts(p.name)) << e.name << "." << p.name;
+    }
+  }
+}
+
+TEST(Registry, ParametersOfEachPlanner) {
+  const PlannerEntry& none = *find_planner("none");
+  EXPECT_TRUE(none.params.empty());
+  EXPECT_FALSE(none.accepts("alpha"));
+
+  const PlannerEntry& cons = *find_planner("astar-conservative");
+  const std::set<std::string> expected_cons{"alpha",        "beta",          "lambda_cells",
+                                            "approach_gain", "retreat_gain", "behind_gain",
+                                            "right_of_way_gain", "danger_radius_cells",
+                                            "node_budget"};
+  EXPECT_EQ(param_names(cons), expected_cons);
+  EXPECT_FALSE(cons.accepts("aggressive_k"));
+
+  const PlannerEntry& aggr = *find_planner("astar-aggressive");
+  EXPECT_EQ(param_names(aggr),
+            (std::set<std::string>{"aggressive_k", "danger_radius_cells", "node_budget"}));
+  EXPECT_FALSE(aggr.accepts("alpha"));
+
+  // The documented defaults: alpha:beta 5:1, k 1.
+  for (const auto& p : cons.params) {
+    if (p.name == "alpha") EXPECT_EQ(p.value, "5");
+    if (p.name == "beta") EXPECT_EQ(p.value, "1");
+    if (p.name == "node_budget") EXPECT_EQ(p.value, "5000");
+  }
+  for (const auto& p : aggr.params) {
+    if (p.name == "aggressive_k") EXPECT_EQ(p.value, "1");
+  }
+}
+
+TEST(Registry, ConfigureMakesAFreshPlannerPerCall) {
+  for (const auto& e : planner_registry()) {
+    const PlannerFactory make = e.configure({});
+    ASSERT_TRUE(make) << e.name;
+    auto a = make();
+    auto b = make();
+    ASSERT_NE(a, nullptr) << e.name;
+    EXPECT_NE(a.get(), b.get()) << e.name;
+  }
+}
+
+TEST(Registry, ConfigureRejectsUnknownKeysAndBadValues) {
+  const PlannerEntry& cons = *find_planner("astar-conservative");
+  const PlannerEntry& aggr = *find_planner("astar-aggressive");
+  const PlannerEntry& none = *find_planner("none");
+  const auto rejects = [](const PlannerEntry& e, const char* key, const char* value) {
+    const std::vector<ParamOverride> o{{key, value}};
+    try {
+      (void)e.configure(o);
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find(key), std::string::npos) << err.what();
+      return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(rejects(cons, "alpah", "5"));
+  EXPECT_TRUE(rejects(cons, "aggressive_k", "1"));  // the other heuristic's parameter
+  EXPECT_TRUE(rejects(cons, "alpha", "-1"));
+  EXPECT_TRUE(rejects(cons, "alpha", "nan"));
+  EXPECT_TRUE(rejects(cons, "beta", "many"));
+  EXPECT_TRUE(rejects(cons, "node_budget", "0"));
+  EXPECT_TRUE(rejects(cons, "node_budget", "1.5"));
+  EXPECT_TRUE(rejects(cons, "danger_radius_cells", "-1"));
+  EXPECT_TRUE(rejects(aggr, "alpha", "5"));
+  EXPECT_TRUE(rejects(aggr, "aggressive_k", "-0.5"));
+  EXPECT_TRUE(rejects(none, "alpha", "5"));
+  EXPECT_FALSE(rejects(cons, "alpha", "4"));
+  EXPECT_FALSE(rejects(aggr, "aggressive_k", "2"));
+}
+
+PlanRequest far_goal_request(const Field& field) {
+  PlanRequest r;
+  r.field = &field;
+  r.own = {{102.5, 252.5}, 0.5 * kPi};
+  r.own_velocity_mps = {5.0, 0.0};
+  r.goal_m = {402.5, 402.5};
+  return r;
+}
+
+TEST(Registry, ConfiguredParametersReachThePlanner) {
+  const Field field{500.0, 5.0};
+  for (const char* name : {"astar-conservative", "astar-aggressive"}) {
+    const std::vector<ParamOverride> o{{"node_budget", "1"}};
+    auto planner = find_planner(name)->configure(o)();
+    EXPECT_EQ(planner->plan(far_goal_request(field)).status, PlanStatus::kBudgetExhausted) << name;
+    auto unlimited = find_planner(name)->configure({})();
+    EXPECT_EQ(unlimited->plan(far_goal_request(field)).status, PlanStatus::kPlanned) << name;
+  }
+}
+
+TEST(Registry, NoneKeepsTheRoute) {
+  const Field field{500.0, 5.0};
+  auto planner = find_planner("none")->configure({})();
+  const PlanResult r = planner->plan(far_goal_request(field));
+  EXPECT_EQ(r.status, PlanStatus::kKeepRoute);
+  EXPECT_TRUE(r.path_m.empty());
+  EXPECT_FALSE(is_fallback(r.status));
+}
+
+}  // namespace
+}  // namespace uavca

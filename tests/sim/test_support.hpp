@@ -1,0 +1,36 @@
+#pragma once
+// Small hand-built scenarios and a one-call run for the simulator tests.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/angle.hpp"
+#include "planners/registry.hpp"
+#include "sim/simulator.hpp"
+
+namespace uavca::testing_support {
+
+inline UavMission uav(std::string id, Vec2 start, std::vector<Vec2> waypoints,
+                      double speed_mps = 5.0) {
+  UavMission m;
+  m.id = std::move(id);
+  m.start = start;
+  m.waypoints = std::move(waypoints);
+  m.spec.speed_mps = speed_mps;
+  m.spec.max_turn_rate_rad_s = deg_to_rad(22.0);
+  return m;
+}
+
+inline Scenario scenario(std::vector<UavMission> uavs, double size_m = 500.0) {
+  return Scenario{{size_m, 5.0}, std::move(uavs)};
+}
+
+inline RunOutput run(const Scenario& s, const std::string& planner, const Preset& preset = {},
+                     bool trace = false) {
+  const PlannerEntry* entry = find_planner(planner);
+  EXPECT_NE(entry, nullptr) << planner;
+  return simulate(s, preset, entry->configure({}), {planner, trace});
+}
+
+}  // namespace uavca::testing_support
