@@ -29,8 +29,9 @@ struct UavOutcome {
   std::optional<double> completion_time_s;
   double distance_flown_m = 0.0;
   double straight_length_m = 0.0;
-  // Flown length over the straight legs through its waypoints; only for a finished mission
-  // (a crashed or unfinished UAV has no achieved distance to compare with).
+  // Flown length (plus what it was short of its last waypoint on reaching it) over the
+  // straight legs through its waypoints; only for a finished mission (a crashed or unfinished
+  // UAV has no achieved distance to compare with).
   std::optional<double> deviation_ratio;
   std::int64_t planner_calls = 0;
   std::int64_t fallbacks = 0;
