@@ -1,11 +1,16 @@
 // One A* re-plan, as the simulator asks for it while a UAV is avoiding: own UAV in the middle of
 // a 100x100 or 200x200 grid (500 m, 1000 m), its next waypoint 100 m ahead, and 1, 4 or 15
-// intruders inside the 175 m alert range flying across or toward it. Each benchmark cycles
-// through 64 seeded encounters so the numbers are an average over geometries, not one case.
+// intruders inside the 175 m alert range. Two kinds of traffic:
+//   traffic:0  random: intruders anywhere in the alert range on random headings, which is what
+//              a UAV of a thesis scenario sees;
+//   traffic:1  converging: every intruder aimed at a point of the own UAV's next 100 m, a
+//              stress case far denser than any thesis scenario.
+// Each benchmark cycles through 64 seeded encounters; p50_us and p99_us are over single calls.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <vector>
 
 #include "core/angle.hpp"
@@ -22,7 +27,7 @@ struct Encounter {
   std::vector<Track> intruders;
 };
 
-std::vector<Encounter> make_encounters(double field_m, int intruders) {
+std::vector<Encounter> make_encounters(double field_m, int intruders, bool converging) {
   std::vector<Encounter> out;
   for (std::uint64_t seed = 1; seed <= 64; ++seed) {
     Rng rng(derive_seed(seed, std::uint64_t(intruders)));
@@ -32,12 +37,17 @@ std::vector<Encounter> make_encounters(double field_m, int intruders) {
     e.own = {centre, deg_to_rad(90.0)};
     e.goal = centre + Vec2{100.0, 0.0};
     for (int i = 0; i < intruders; ++i) {
-      // Somewhere in the alert range, heading roughly at the own UAV's path.
-      const double range = rng.uniform(40.0, 170.0);
-      const double bearing = rng.uniform(0.0, 2 * kPi);
-      const Vec2 p = centre + heading_unit(bearing) * range;
-      const Vec2 aim = centre + Vec2{rng.uniform(0.0, 100.0), rng.uniform(-20.0, 20.0)};
-      e.intruders.push_back({p, heading_unit(heading_of(aim - p)) * 5.0});
+      if (converging) {
+        const double range = rng.uniform(40.0, 170.0);
+        const Vec2 p = centre + heading_unit(rng.uniform(0.0, 2 * kPi)) * range;
+        const Vec2 aim = centre + Vec2{rng.uniform(0.0, 100.0), rng.uniform(-20.0, 20.0)};
+        e.intruders.push_back({p, heading_unit(heading_of(aim - p)) * 5.0});
+      } else {
+        // Uniform over the disc between the conflict distance and the alert range.
+        const double range = std::sqrt(rng.uniform(30.0 * 30.0, 175.0 * 175.0));
+        const Vec2 p = centre + heading_unit(rng.uniform(0.0, 2 * kPi)) * range;
+        e.intruders.push_back({p, heading_unit(rng.uniform(0.0, 2 * kPi)) * 5.0});
+      }
     }
     out.push_back(std::move(e));
   }
@@ -45,7 +55,8 @@ std::vector<Encounter> make_encounters(double field_m, int intruders) {
 }
 
 void BM_AstarReplan(benchmark::State& state, const char* planner) {
-  const auto encounters = make_encounters(double(state.range(0)), int(state.range(1)));
+  const auto encounters =
+      make_encounters(double(state.range(0)), int(state.range(1)), state.range(2) != 0);
   const auto factory = find_planner(planner)->configure({});
   auto p = factory();
   std::size_t i = 0;
@@ -76,10 +87,12 @@ void BM_AstarReplan(benchmark::State& state, const char* planner) {
 }
 
 void replan_args(benchmark::internal::Benchmark* b) {
-  for (const int field : {500, 1000}) {
-    for (const int intruders : {1, 4, 15}) b->Args({field, intruders});
+  for (const int traffic : {0, 1}) {
+    for (const int field : {500, 1000}) {
+      for (const int intruders : {1, 4, 15}) b->Args({field, intruders, traffic});
+    }
   }
-  b->ArgNames({"field_m", "intruders"})->Unit(benchmark::kMicrosecond);
+  b->ArgNames({"field_m", "intruders", "traffic"})->Unit(benchmark::kMicrosecond);
 }
 
 BENCHMARK_CAPTURE(BM_AstarReplan, conservative, "astar-conservative")->Apply(replan_args);

@@ -5,8 +5,6 @@
 
 namespace uavca {
 
-int Field::cells_per_side() const { return std::max(1, int(std::ceil(size_m / cell_m - 1e-9))); }
-
 bool Field::contains(Vec2 p) const {
   return p.x >= 0.0 && p.y >= 0.0 && p.x <= size_m && p.y <= size_m;
 }
@@ -15,11 +13,6 @@ Cell Field::cell_of(Vec2 p) const {
   const int n = cells_per_side();
   return {std::clamp(int(std::floor(p.x / cell_m)), 0, n - 1),
           std::clamp(int(std::floor(p.y / cell_m)), 0, n - 1)};
-}
-
-bool Field::in_grid(Cell c) const {
-  const int n = cells_per_side();
-  return c.ix >= 0 && c.iy >= 0 && c.ix < n && c.iy < n;
 }
 
 Vec2 Field::center_of(Cell c) const {

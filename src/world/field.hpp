@@ -1,7 +1,8 @@
 #pragma once
 // The square field of the thesis (500 m or 1000 m a side) split into square cells (5 m): the
 // south-west corner is (0, 0), x east, y north.
-#include <cstdint>
+#include <algorithm>
+#include <cmath>
 
 #include "core/vec2.hpp"
 
@@ -17,11 +18,16 @@ struct Field {
   double size_m = 500.0;
   double cell_m = 5.0;
 
-  [[nodiscard]] int cells_per_side() const;
+  [[nodiscard]] int cells_per_side() const {
+    return std::max(1, int(std::ceil(size_m / cell_m - 1e-9)));
+  }
   [[nodiscard]] bool contains(Vec2 p) const;
   // The cell holding p; points outside are mapped to the nearest edge cell.
   [[nodiscard]] Cell cell_of(Vec2 p) const;
-  [[nodiscard]] bool in_grid(Cell c) const;
+  [[nodiscard]] bool in_grid(Cell c) const {
+    const int n = cells_per_side();
+    return c.ix >= 0 && c.iy >= 0 && c.ix < n && c.iy < n;
+  }
   [[nodiscard]] Vec2 center_of(Cell c) const;
   // Keeps a point inside the field.
   [[nodiscard]] Vec2 clamp(Vec2 p) const;

@@ -61,6 +61,7 @@ struct SpaceTimeState {
   Cell cell;
   int heading = 0;
   double elapsed_s = 0.0;
+  int step = 0;  // elapsed_s rounded to the time step (SPEC 4), kept to save recomputing it
 };
 
 class SpaceTimeGrid {
@@ -79,10 +80,10 @@ class SpaceTimeGrid {
         cells_(field.cells_per_side()) {}
 
   // Time step used for the dangerous grids and the closed list (SPEC 4).
-  [[nodiscard]] int step_of(const State& s) const { return int(std::lround(s.elapsed_s / step_s_)); }
+  [[nodiscard]] int step_of(double elapsed_s) const { return int(elapsed_s / step_s_ + 0.5); }
 
   [[nodiscard]] std::uint64_t key(const State& s) const {
-    return (std::uint64_t(std::uint32_t(step_of(s))) << 35) |
+    return (std::uint64_t(std::uint32_t(s.step)) << 35) |
            (std::uint64_t(std::uint32_t(s.cell.ix) & 0xFFFF) << 19) |
            (std::uint64_t(std::uint32_t(s.cell.iy) & 0xFFFF) << 3) | std::uint64_t(s.heading);
   }
@@ -100,7 +101,7 @@ class SpaceTimeGrid {
   void set_start(Cell start) { min_depth_ = std::min(params_.edge_margin_cells, edge_depth(start)); }
 
   [[nodiscard]] double heuristic(const State& s) const {
-    const auto intruders = danger_.at(step_of(s));
+    const auto intruders = danger_.at(s.step);
     return kind_ == HeuristicKind::kConservative
                ? conservative_heuristic(s.cell, s.heading, goal_, intruders, params_)
                : aggressive_heuristic(s.cell, s.heading, goal_, intruders, cells_, params_);
@@ -110,15 +111,16 @@ class SpaceTimeGrid {
   // ties the same way in every UAV's own frame (so two UAVs meeting head-on both go right).
   template <class Visit>
   void for_each_successor(const State& s, Visit&& visit) const {
-    const int from_step = step_of(s);
+    const int from_step = s.step;
     for (const int turn : {0, 1, -1}) {
       const int heading = (s.heading + turn + kHeadings) % kHeadings;
       const Cell off = heading_offset(heading);
       const Cell next{s.cell.ix + off.ix, s.cell.iy + off.iy};
       if (!searchable(next)) continue;
       const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
-      const State n{next, heading, s.elapsed_s + length_cells * field_.cell_m / speed_mps_};
-      const int to_step = step_of(n);
+      const double elapsed = s.elapsed_s + length_cells * field_.cell_m / speed_mps_;
+      const State n{next, heading, elapsed, step_of(elapsed)};
+      const int to_step = n.step;
       if (danger_.blocked(next, to_step) || danger_.swaps(s.cell, from_step, next, to_step)) continue;
       visit(n, length_cells);
     }
@@ -148,7 +150,7 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Cell goal = field.cell_of(request.goal_m);
   SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
-                             nearest_heading_index(request.own.heading_rad), 0.0};
+                             nearest_heading_index(request.own.heading_rad), 0.0, 0};
   space.set_start(start.cell);
   const auto search = best_first_search(space, start, std::size_t(params_.node_budget));
 

@@ -17,8 +17,7 @@ Vec2 DangerGrid::position_at(std::size_t i, int step) const {
   return intruders_[i].position_m + intruders_[i].velocity_mps * (step * step_s_);
 }
 
-std::span<const IntruderAtStep> DangerGrid::at(int step) const {
-  const auto k = std::size_t(std::max(step, 0));
+std::span<const IntruderAtStep> DangerGrid::extend_to(std::size_t k) const {
   while (by_step_.size() <= k) {
     const int s = int(by_step_.size());
     std::vector<IntruderAtStep> cells;

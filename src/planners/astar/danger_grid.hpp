@@ -29,7 +29,10 @@ class DangerGrid {
   // Every intruder at `step`. A cell may lie outside the grid: an intruder predicted to have
   // left the field still counts in the heuristics (were it dropped, H would fall by its whole
   // term the moment it left, and the search would be rewarded for flying loops until then).
-  [[nodiscard]] std::span<const IntruderAtStep> at(int step) const;
+  [[nodiscard]] std::span<const IntruderAtStep> at(int step) const {
+    const auto k = std::size_t(step < 0 ? 0 : step);
+    return k < by_step_.size() ? std::span<const IntruderAtStep>(by_step_[k]) : extend_to(k);
+  }
   // The intruder's predicted cell at `step`; none once it is predicted outside the field.
   [[nodiscard]] std::optional<Cell> cell_at(std::size_t intruder, int step) const;
   // Blocked: some intruder is predicted within the danger radius of `cell` at `step`.
@@ -38,6 +41,8 @@ class DangerGrid {
   [[nodiscard]] bool swaps(Cell from, int step_from, Cell to, int step_to) const;
 
  private:
+  std::span<const IntruderAtStep> extend_to(std::size_t step) const;
+
   Field field_;
   std::vector<Track> intruders_;
   double step_s_;

@@ -33,12 +33,21 @@ double conservative_heuristic(Cell node, int heading_index, Cell goal,
                               const AstarParams& params) {
   const double goal_cells = manhattan_cells(node, goal);
   if (intruders.empty()) return goal_cells;
+  // awareness_gain inlined over all intruders: this loop is most of a re-plan's time.
+  const Cell off = heading_offset(heading_index);
+  const double goal_term = params.alpha * goal_cells;
   double h = 0.0;
   for (const auto& intruder : intruders) {
-    const double gain = awareness_gain(node, heading_index, intruder, params);
-    const double proximity =
-        std::max(0.0, params.lambda_cells - manhattan_cells(intruder.cell, node));
-    h += params.alpha * gain * goal_cells + params.beta * gain * proximity;
+    const int dx = intruder.cell.ix - node.ix;
+    const int dy = intruder.cell.iy - node.iy;
+    const double ahead = dx * intruder.velocity_mps.x + dy * intruder.velocity_mps.y;  // < 0
+    const int toward = off.ix * dx + off.iy * dy;                                     // > 0
+    const int side = off.ix * dy - off.iy * dx;  // cross(dir, rel): < 0 on the right
+    double gain = toward > 0 ? params.approach_gain : params.retreat_gain;
+    if (side < 0) gain *= params.right_of_way_gain;
+    if (!(ahead < 0.0)) gain = params.behind_gain;
+    const double proximity = std::max(0.0, params.lambda_cells - (std::abs(dx) + std::abs(dy)));
+    h += gain * (goal_term + params.beta * proximity);
   }
   return h;
 }
