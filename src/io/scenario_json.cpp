@@ -1,6 +1,7 @@
 #include "io/scenario_json.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <set>
@@ -29,6 +30,53 @@ class Where {
   std::string source_;
 };
 
+// JSON's grammar allows numbers no double can hold (1e999); the parser rejects them without
+// saying where. Before parsing, such a number is swapped for this marker string, so that the
+// reader can name the field and the UAV that held it.
+// In the JSON text the marker is written escaped ("\u0000..."); parsed, it starts with a NUL,
+// which no hand-written string holds.
+constexpr std::string_view kNonFiniteJson = R"("\u0000uavca:non-finite")";
+const std::string kNonFinite = std::string(1, '\0') + "uavca:non-finite";
+
+std::string mark_non_finite_numbers(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size()) out += text[++i];
+      else if (c == '"') in_string = false;
+      ++i;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      out += c;
+      ++i;
+      continue;
+    }
+    if (c == '-' || (c >= '0' && c <= '9')) {
+      std::size_t j = i + 1;
+      while (j < text.size() && std::string_view("0123456789+-.eE").find(text[j]) != std::string_view::npos) ++j;
+      const std::string token(text.substr(i, j - i));
+      if (std::isinf(std::strtod(token.c_str(), nullptr))) {
+        out += kNonFiniteJson;
+      } else {
+        out += token;
+      }
+      i = j;
+      continue;
+    }
+    out += c;
+    ++i;
+  }
+  return out;
+}
+
+bool is_non_finite_marker(const json& v) { return v.is_string() && v.get_ref<const std::string&>() == kNonFinite; }
+
 std::string type_name(const json& v) {
   if (v.is_number()) return "a number";
   if (v.is_string()) return "a string";
@@ -53,6 +101,7 @@ void only_keys(const Where& where, const std::string& path, const json& object,
 }
 
 double number(const Where& where, const std::string& path, const json& v) {
+  if (is_non_finite_marker(v)) where.fail(path, "not a finite number (too large for a double)");
   if (!v.is_number()) where.fail(path, "expected a number, got " + type_name(v));
   const double d = v.get<double>();
   if (!std::isfinite(d)) where.fail(path, "not a finite number");
@@ -82,9 +131,9 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
   const Where where{std::string(source)};
   json doc;
   try {
-    doc = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/true,
-                      /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
+    const std::string marked = mark_non_finite_numbers(text);
+    doc = json::parse(marked, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const json::exception& e) {
     throw InputError(std::string(source) + ": not valid JSON: " + e.what());
   }
   if (!doc.is_object()) where.fail("(top level)", "expected an object, got " + type_name(doc));

@@ -13,15 +13,14 @@ FlownTick fly_tick(const Pose& from, const UavSpec& spec, double commanded_headi
   const double omega =
       std::clamp(error / dt_s, -spec.max_turn_rate_rad_s, spec.max_turn_rate_rad_s);
   const double h0 = from.heading_rad;
-  const double h1 = h0 + omega * dt_s;
-  Vec2 delta;
-  if (std::abs(omega) < 1e-12) {
-    delta = heading_unit(h0) * (spec.speed_mps * dt_s);
-  } else {
-    // Integral of v (sin h, cos h) with h = h0 + omega t over the tick.
-    const double r = spec.speed_mps / omega;
-    delta = {r * (std::cos(h0) - std::cos(h1)), r * (std::sin(h1) - std::sin(h0))};
-  }
+  const double half_turn = 0.5 * omega * dt_s;
+  // The arc flown at a constant rate is a chord of length v dt sin(x)/x (x = half the turn)
+  // along the mean heading; this form stays exact as the turn rate goes to zero, where the
+  // textbook r (cos h0 - cos h1) cancels to noise.
+  const double sinc =
+      std::abs(half_turn) < 1e-4 ? 1.0 - half_turn * half_turn / 6.0 : std::sin(half_turn) / half_turn;
+  const Vec2 delta = heading_unit(h0 + half_turn) * (spec.speed_mps * dt_s * sinc);
+  const double h1 = h0 + 2.0 * half_turn;
   return {{from.position + delta, wrap_two_pi(h1)}, omega};
 }
 

@@ -90,15 +90,18 @@ class SpaceTimeGrid {
 
   [[nodiscard]] bool is_goal(const State& s) const { return s.cell == goal_; }
 
-  // Inside the edge margin only the goal, and cells no nearer the edge than the start (a UAV
-  // already in the margin must be able to leave it).
-  [[nodiscard]] bool searchable(Cell c) const {
-    return c == goal_ || (field_.in_grid(c) && edge_depth(c) >= min_depth_);
+  // Inside the edge margin only the goal, and moves that come no nearer the edge (a UAV
+  // already in the margin must be able to leave it, never to go deeper).
+  [[nodiscard]] bool searchable(Cell from, Cell to) const {
+    if (to == goal_) return true;
+    if (!field_.in_grid(to)) return false;
+    const int depth = edge_depth(to);
+    return depth >= params_.edge_margin_cells || depth >= edge_depth(from);
   }
   [[nodiscard]] int edge_depth(Cell c) const {
     return std::min({c.ix, c.iy, cells_ - 1 - c.ix, cells_ - 1 - c.iy});
   }
-  void set_start(Cell start) { min_depth_ = std::min(params_.edge_margin_cells, edge_depth(start)); }
+
 
   [[nodiscard]] double heuristic(const State& s) const {
     const auto intruders = danger_.at(s.step);
@@ -116,7 +119,7 @@ class SpaceTimeGrid {
       const int heading = (s.heading + turn + kHeadings) % kHeadings;
       const Cell off = heading_offset(heading);
       const Cell next{s.cell.ix + off.ix, s.cell.iy + off.iy};
-      if (!searchable(next)) continue;
+      if (!searchable(s.cell, next)) continue;
       const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
       const double elapsed = s.elapsed_s + length_cells * field_.cell_m / speed_mps_;
       const State n{next, heading, elapsed, step_of(elapsed)};
@@ -135,7 +138,6 @@ class SpaceTimeGrid {
   HeuristicKind kind_;
   const AstarParams& params_;
   int cells_;
-  int min_depth_ = 0;
 };
 
 int nearest_heading_index(double heading_rad) {
@@ -148,10 +150,9 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
   const DangerGrid danger(field, request.intruders, request.step_s, params_.danger_radius_cells);
   const Cell goal = field.cell_of(request.goal_m);
-  SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_, params_);
+  const SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
                              nearest_heading_index(request.own.heading_rad), 0.0, 0};
-  space.set_start(start.cell);
   const auto search = best_first_search(space, start, std::size_t(params_.node_budget));
 
   PlanResult result;
