@@ -55,6 +55,17 @@ double guard_field(const Field& field, const Pose& pose, double commanded_rad,
   constexpr double kSlack_m = 3.0;
   const double reach = turn_radius_m + kSlack_m;
   const Vec2 p = pose.position;
+  const Vec2 current = heading_unit(pose.heading_rad);
+  // A corner needs more room: a UAV heading into it must come about by up to 180 degrees, two
+  // turn radii, and turning away from one wall must not carry it into the other.
+  {
+    const double corner_reach = 2.0 * turn_radius_m + kSlack_m;
+    const Vec2 nx = p.x < corner_reach ? Vec2{1, 0} : (field.size_m - p.x < corner_reach ? Vec2{-1, 0} : Vec2{});
+    const Vec2 ny = p.y < corner_reach ? Vec2{0, 1} : (field.size_m - p.y < corner_reach ? Vec2{0, -1} : Vec2{});
+    if (norm2(nx) > 0.0 && norm2(ny) > 0.0 && dot(current, nx) < 0.0 && dot(current, ny) < 0.0) {
+      return heading_of(nx + ny);
+    }
+  }
   std::vector<Vec2> walls;  // inward normals of the walls within reach
   if (p.x < reach) walls.push_back({1, 0});
   if (field.size_m - p.x < reach) walls.push_back({-1, 0});
@@ -80,7 +91,6 @@ double guard_field(const Field& field, const Pose& pose, double commanded_rad,
     }
     return worst;
   };
-  const Vec2 current = heading_unit(pose.heading_rad);
   if (const Vec2* n = approached(current)) return along(*n, current);
   const Vec2 commanded = heading_unit(commanded_rad);
   if (const Vec2* n = approached(commanded)) return along(*n, commanded);

@@ -32,7 +32,8 @@ class PathPursuit {
 // Keeps the UAV in the field. Within one turn radius (plus a few metres) of the edge a UAV
 // heading out, or asked to, flies along the edge instead (a UAV heading straight at the edge
 // needs one turn radius to come about), and a turn that would sweep through the outward
-// direction is made the other way round. Elsewhere the command passes unchanged.
+// direction is made the other way round. Heading into a corner, within two turn radii of both
+// walls, it turns out of the corner along the diagonal. Elsewhere the command passes unchanged.
 [[nodiscard]] double guard_field(const Field& field, const Pose& pose, double commanded_rad,
                                  double turn_radius_m);
 
