@@ -43,8 +43,11 @@ struct AstarParams {
   // Cells this close to the field's edge are left out of the search (but for the goal's): a
   // path along the edge cannot be flown without leaving the field (turn radius 13 m).
   int edge_margin_cells = 3;
-  // Expanded nodes before the search gives up and the UAV falls back.
-  int node_budget = 5000;
+  // Expanded nodes before the search gives up and the UAV falls back to the most promising
+  // partial path. 1500 nodes is about 1 ms of search on the 2-core reference machine, the real-
+  // time bound of a 1 s decision step with 16 UAVs deciding; over the thesis scenarios a larger
+  // budget (5000) changed no survival rate beyond noise.
+  int node_budget = 1500;
 
   [[nodiscard]] static const ParamTable<AstarParams>& table(HeuristicKind kind);
 };
