@@ -1,6 +1,8 @@
 #include "world/generator.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <string>
 
 #include "core/angle.hpp"
@@ -49,6 +51,24 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
   const double hi = field.size_m - margin;
   const Vec2 centre{0.5 * field.size_m, 0.5 * field.size_m};
 
+  // Starts bucketed by the separation distance, so that the separation check looks at the
+  // 3 x 3 neighbouring buckets instead of every earlier UAV.
+  const double bucket_m = std::max(params.min_start_separation_m, 1.0);
+  const int buckets = int(std::ceil(field.size_m / bucket_m)) + 1;
+  std::vector<std::vector<Vec2>> starts(std::size_t(buckets) * std::size_t(buckets));
+  const auto bucket_of = [&](double v) { return std::clamp(int(v / bucket_m), 0, buckets - 1); };
+  const auto clear_of_others = [&](Vec2 p) {
+    const int bx = bucket_of(p.x), by = bucket_of(p.y);
+    for (int x = std::max(bx - 1, 0); x <= std::min(bx + 1, buckets - 1); ++x) {
+      for (int y = std::max(by - 1, 0); y <= std::min(by + 1, buckets - 1); ++y) {
+        for (const Vec2 q : starts[std::size_t(x) * std::size_t(buckets) + std::size_t(y)]) {
+          if (distance(p, q) < params.min_start_separation_m) return false;
+        }
+      }
+    }
+    return true;
+  };
+
   for (int n = 0; n < uav_count; ++n) {
     UavMission uav;
     uav.id = "u";
@@ -56,12 +76,10 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
     uav.spec = spec;
     for (int attempt = 0; attempt < params.start_tries; ++attempt) {
       uav.start = to_mm({rng.uniform(lo, hi), rng.uniform(lo, hi)});
-      bool clear = true;
-      for (const auto& other : scenario.uavs) {
-        if (distance(other.start, uav.start) < params.min_start_separation_m) clear = false;
-      }
-      if (clear) break;
+      if (clear_of_others(uav.start)) break;
     }
+    starts[std::size_t(bucket_of(uav.start.x)) * std::size_t(buckets) + std::size_t(bucket_of(uav.start.y))]
+        .push_back(uav.start);
     Vec2 from = uav.start;
     for (int w = 0; w < params.waypoints_per_uav; ++w) {
       Vec2 next = from;
