@@ -2,20 +2,12 @@
 # real `uavca` binary. Every test is registered with CTest through gtest_discover_tests.
 include(GoogleTest)
 
-# Tests that pin a behaviour the code does not have yet (a bug reported, not yet fixed) live in
-# known_bugs_test.cpp files; they stay out of the default build so the suite stays green, and
-# whoever fixes the bug turns this on to see them pass.
-option(UAVCA_TEST_KNOWN_BUGS "Build the tests that pin reported, not yet fixed bugs" OFF)
-
 function(uavca_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;KNOWN_BUGS;DEPS" ${ARGN})
-  if(UAVCA_TEST_KNOWN_BUGS)
-    list(APPEND T_SOURCES ${T_KNOWN_BUGS})
-  endif()
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
 
 uavca_test(uavca_core_test
@@ -44,12 +36,10 @@ uavca_test(uavca_sim_test
 uavca_test(uavca_io_test
   SOURCES io/scenario_json_test.cpp io/result_json_test.cpp io/trace_json_test.cpp
           io/atomic_file_test.cpp
-  KNOWN_BUGS io/known_bugs_test.cpp
   DEPS uavca::io uavca::planners)
 
 uavca_test(uavca_e2e_test
   SOURCES e2e/cli_test.cpp e2e/encounters_test.cpp e2e/bad_input_test.cpp
-  KNOWN_BUGS e2e/known_bugs_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_BINARY="$<TARGET_FILE:uavca>")
 add_dependencies(uavca_e2e_test uavca)

@@ -47,11 +47,19 @@ template <SearchSpace S>
     double g;
     std::int64_t parent;
   };
+  // Ties in f go to the deeper node (larger g), as is usual for A* on grids: on the plateaus
+  // of equal f that Manhattan heuristics make, first-in-first-out would expand the plateau
+  // breadth-first. Remaining ties go first-in, first-out, so the result is deterministic.
   struct Open {
     double f;
-    std::uint64_t order;  // insertion order: ties go first-in, first-out, deterministically
+    double g;
+    std::uint64_t order;
     std::size_t node;
-    bool operator>(const Open& o) const { return f != o.f ? f > o.f : order > o.order; }
+    bool operator>(const Open& o) const {
+      if (f != o.f) return f > o.f;
+      if (g != o.g) return g < o.g;
+      return order > o.order;
+    }
   };
 
   SearchResult<State> result;
@@ -71,7 +79,7 @@ template <SearchSpace S>
 
   nodes.push_back({start, 0.0, -1});
   seen.at(space.key(start)).best_g = 0.0;
-  open.push({space.heuristic(start), order++, 0});
+  open.push({space.heuristic(start), 0.0, order++, 0});
 
   while (!open.empty()) {
     // 1) take the open node of least f = g + h
@@ -109,7 +117,7 @@ template <SearchSpace S>
       if (entry.closed || entry.best_g <= next_g) return;
       entry.best_g = next_g;
       nodes.push_back({next, next_g, std::int64_t(top.node)});
-      open.push({next_g + space.heuristic(next), order++, nodes.size() - 1});
+      open.push({next_g + space.heuristic(next), next_g, order++, nodes.size() - 1});
     });
   }
   result.outcome = SearchOutcome::kExhausted;

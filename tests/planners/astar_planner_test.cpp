@@ -17,14 +17,14 @@ namespace {
 
 const Field kField{500.0, 5.0};
 
-struct Setup {
+struct Encounter {
   Vec2 own_m;
   double heading_rad;
   Vec2 goal_m;
   std::vector<Track> intruders;
 };
 
-PlanRequest request_of(const Setup& s) {
+PlanRequest request_of(const Encounter& s) {
   PlanRequest r;
   r.field = &kField;
   r.now_s = 0.0;
@@ -102,9 +102,16 @@ void expect_avoids(const PlanRequest& r, const std::vector<Visit>& v, int radius
 
 class AstarBothHeuristics : public testing::TestWithParam<HeuristicKind> {};
 
+// A budget that the test's searches do not run out of (the default is for real time).
+AstarParams ample_budget() {
+  AstarParams p;
+  p.node_budget = 1000000;
+  return p;
+}
+
 TEST_P(AstarBothHeuristics, NoIntruderFliesStraightAndEndsExactlyAtTheGoal) {
   AstarPlanner planner(GetParam(), AstarParams{});
-  const Setup s{{102.5, 252.5}, 0.5 * kPi, {301.0, 251.0}, {}};
+  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {301.0, 251.0}, {}};
   const PlanRequest r = request_of(s);
   const PlanResult plan = planner.plan(r);
   ASSERT_EQ(plan.status, PlanStatus::kPlanned);
@@ -127,10 +134,10 @@ TEST_P(AstarBothHeuristics, GoalInTheOwnCellIsTheGoalPoint) {
 }
 
 TEST_P(AstarBothHeuristics, HeadOnIntruderIsAvoidedInSpaceAndTime) {
-  AstarPlanner planner(GetParam(), AstarParams{});
+  AstarPlanner planner(GetParam(), ample_budget());
   // Own at cell (20, 50) flying east to cell (60, 50); the intruder at cell (40, 50) flying
   // west at 5 m/s: its cell at step k is (40 - k, 50), the straight path's is (20 + k, 50).
-  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {-5.0, 0.0}}}};
+  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {-5.0, 0.0}}}};
   const PlanRequest r = request_of(s);
   ASSERT_EQ(intruder_cell(s.intruders[0], 10, 1.0), (Cell{30, 50}));  // they would meet at k=10
   const PlanResult plan = planner.plan(r);
@@ -145,9 +152,9 @@ TEST_P(AstarBothHeuristics, HeadOnIntruderIsAvoidedInSpaceAndTime) {
 }
 
 TEST_P(AstarBothHeuristics, CrossingIntruderIsAvoidedInSpaceAndTime) {
-  AstarPlanner planner(GetParam(), AstarParams{});
+  AstarPlanner planner(GetParam(), ample_budget());
   // The intruder flies north up column 50 and reaches row 50 at step 30, as the UAV would.
-  const Setup s{{102.5, 252.5}, 0.5 * kPi, {352.5, 252.5}, {{{252.5, 102.5}, {0.0, 5.0}}}};
+  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {352.5, 252.5}, {{{252.5, 102.5}, {0.0, 5.0}}}};
   const PlanRequest r = request_of(s);
   ASSERT_EQ(intruder_cell(s.intruders[0], 30, 1.0), (Cell{50, 50}));
   const PlanResult plan = planner.plan(r);
@@ -158,9 +165,25 @@ TEST_P(AstarBothHeuristics, CrossingIntruderIsAvoidedInSpaceAndTime) {
   expect_avoids(r, v);
 }
 
+TEST_P(AstarBothHeuristics, SwappingCellsWithAnIntruderIsAvoided) {
+  // The intruder is in the next cell east, flying west: at step 1 it is in the UAV's cell
+  // (20, 50). Flying straight would swap cells with it; nothing else blocks that move.
+  AstarPlanner planner(GetParam(), ample_budget());
+  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {202.5, 252.5}, {{{107.5, 252.5}, {-5.0, 0.0}}}};
+  const PlanRequest r = request_of(s);
+  ASSERT_EQ(intruder_cell(s.intruders[0], 1, 1.0), (Cell{20, 50}));
+  const PlanResult plan = planner.plan(r);
+  ASSERT_EQ(plan.status, PlanStatus::kPlanned);
+  ASSERT_FALSE(plan.path_m.empty());
+  EXPECT_NE(kField.cell_of(plan.path_m[0]), (Cell{21, 50}));
+  const auto v = visits_of(r, plan);
+  expect_grid_moves(r, v);
+  expect_avoids(r, v);
+}
+
 TEST_P(AstarBothHeuristics, StationaryIntruderOnThePathIsGoneAround) {
-  AstarPlanner planner(GetParam(), AstarParams{});
-  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {0.0, 0.0}}}};
+  AstarPlanner planner(GetParam(), ample_budget());
+  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {0.0, 0.0}}}};
   const PlanRequest r = request_of(s);
   const PlanResult plan = planner.plan(r);
   ASSERT_EQ(plan.status, PlanStatus::kPlanned);
@@ -173,7 +196,7 @@ TEST_P(AstarBothHeuristics, DangerRadiusWidensTheBlockedCells) {
   AstarParams params;
   params.danger_radius_cells = 2;
   AstarPlanner planner(GetParam(), params);
-  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {-5.0, 0.0}}}};
+  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {-5.0, 0.0}}}};
   const PlanRequest r = request_of(s);
   const PlanResult plan = planner.plan(r);
   ASSERT_EQ(plan.status, PlanStatus::kPlanned);
@@ -187,8 +210,9 @@ TEST_P(AstarBothHeuristics, NodeBudgetOfOneOnAFarGoalIsBudgetExhausted) {
   const PlanResult plan = planner.plan(request_of({{102.5, 252.5}, 0.5 * kPi, {402.5, 402.5}, {}}));
   EXPECT_EQ(plan.status, PlanStatus::kBudgetExhausted);
   EXPECT_TRUE(is_fallback(plan.status));
-  EXPECT_TRUE(plan.path_m.empty());
   EXPECT_LE(plan.nodes_expanded, 1u);
+  // A fallback may carry a partial path, but it does not claim to reach the goal.
+  EXPECT_TRUE(plan.path_m.empty() || !(plan.path_m.back() == Vec2{402.5, 402.5}));
 }
 
 TEST_P(AstarBothHeuristics, CornerFacingOutHasNoPath) {
@@ -197,11 +221,11 @@ TEST_P(AstarBothHeuristics, CornerFacingOutHasNoPath) {
   const PlanResult plan = planner.plan(request_of({{2.5, 2.5}, kPi, {100.0, 100.0}, {}}));
   EXPECT_EQ(plan.status, PlanStatus::kNoPath);
   EXPECT_TRUE(is_fallback(plan.status));
-  EXPECT_TRUE(plan.path_m.empty());
+  EXPECT_TRUE(plan.path_m.empty());  // not a single move is possible
 }
 
 TEST_P(AstarBothHeuristics, SameRequestSamePlan) {
-  const Setup s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5},
+  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5},
                 {{{202.5, 252.5}, {-5.0, 0.0}}, {{252.5, 102.5}, {0.0, 5.0}}}};
   AstarPlanner a(GetParam(), AstarParams{}), b(GetParam(), AstarParams{});
   const PlanResult pa = a.plan(request_of(s));

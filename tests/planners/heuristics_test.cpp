@@ -94,7 +94,7 @@ TEST(ConservativeHeuristic, NoIntruderIsManhattan) {
 TEST(ConservativeHeuristic, OneIntruderByHand) {
   const AstarParams p;  // alpha 5, beta 1, lambda 50
   const Cell node{10, 10}, goal{30, 25};  // M = 35
-  const std::vector<IntruderAtStep> one{{{20, 10}, {-5, 0}}};  // d = 10
+  const std::vector<IntruderAtStep> one{IntruderAtStep{{20, 10}, {-5, 0}}};  // d = 10
   // gain 2 (approach): 5 * 2 * 35 + 1 * 2 * (50 - 10) = 350 + 80.
   EXPECT_DOUBLE_EQ(conservative_heuristic(node, kE, goal, one, p), 430.0);
   // gain 0.5 (retreat): 5 * 0.5 * 35 + 1 * 0.5 * 40 = 87.5 + 20.
@@ -102,17 +102,17 @@ TEST(ConservativeHeuristic, OneIntruderByHand) {
   // gain 3 (approach, intruder on the right): 5 * 3 * 35 + 1 * 3 * 40 = 525 + 120.
   EXPECT_DOUBLE_EQ(conservative_heuristic(node, kNE, goal, one, p), 645.0);
   // behind: gain 0.5 for any move: 87.5 + 20.
-  const std::vector<IntruderAtStep> behind{{{20, 10}, {5, 0}}};
+  const std::vector<IntruderAtStep> behind{IntruderAtStep{{20, 10}, {5, 0}}};
   EXPECT_DOUBLE_EQ(conservative_heuristic(node, kE, goal, behind, p), 107.5);
 }
 
 TEST(ConservativeHeuristic, ProximityTermFlooredAtZeroBeyondLambda) {
   const AstarParams p;
   // d = 70 > lambda = 50: only the goal term, 5 * 2 * 35.
-  const std::vector<IntruderAtStep> far{{{80, 10}, {-5, 0}}};
+  const std::vector<IntruderAtStep> far{IntruderAtStep{{80, 10}, {-5, 0}}};
   EXPECT_DOUBLE_EQ(conservative_heuristic({10, 10}, kE, {30, 25}, far, p), 350.0);
   // d = 50 exactly: the proximity term is 0 as well.
-  const std::vector<IntruderAtStep> edge{{{60, 10}, {-5, 0}}};
+  const std::vector<IntruderAtStep> edge{IntruderAtStep{{60, 10}, {-5, 0}}};
   EXPECT_DOUBLE_EQ(conservative_heuristic({10, 10}, kE, {30, 25}, edge, p), 350.0);
 }
 
@@ -121,7 +121,8 @@ TEST(ConservativeHeuristic, TwoIntrudersSum) {
   const Cell node{10, 10}, goal{30, 25};
   // Intruder 1 as above (gain 2, d 10): 430. Intruder 2 20 cells north flying north:
   // rel = (0, 20), rel.v = 100 > 0, behind: gain 0.5, d = 20: 5 * 0.5 * 35 + 0.5 * 30 = 102.5.
-  const std::vector<IntruderAtStep> two{{{20, 10}, {-5, 0}}, {{10, 30}, {0, 5}}};
+  const std::vector<IntruderAtStep> two{IntruderAtStep{{20, 10}, {-5, 0}},
+                                        IntruderAtStep{{10, 30}, {0, 5}}};
   EXPECT_DOUBLE_EQ(conservative_heuristic(node, kE, goal, two, p), 430.0 + 102.5);
 }
 
@@ -133,7 +134,7 @@ TEST(ConservativeHeuristic, UsesAlphaBetaLambda) {
   p.approach_gain = 4.0;
   // Node (0,0) moving north, goal (0,10): M = 10; intruder at (0,5) flying south: approach,
   // dead ahead, d = 5: 3 * 4 * 10 + 2 * 4 * (20 - 5) = 120 + 120.
-  const std::vector<IntruderAtStep> one{{{0, 5}, {0, -5}}};
+  const std::vector<IntruderAtStep> one{IntruderAtStep{{0, 5}, {0, -5}}};
   EXPECT_DOUBLE_EQ(conservative_heuristic({0, 0}, kN, {0, 10}, one, p), 240.0);
 }
 
@@ -141,32 +142,69 @@ TEST(ConservativeHeuristic, RulesOfTheAirARightTurnCostsLessThanALeftInAHeadOn) 
   // Head-on: own moving east at (10,10), intruder at (20,10) flying west. Turning right (SE)
   // keeps the intruder on the left; turning left (NE) puts it on the right: dearer.
   const AstarParams p;
-  const std::vector<IntruderAtStep> one{{{20, 10}, {-5, 0}}};
+  const std::vector<IntruderAtStep> one{IntruderAtStep{{20, 10}, {-5, 0}}};
   const double right = conservative_heuristic({11, 9}, 3, {30, 10}, one, p);  // moved SE
   const double left = conservative_heuristic({11, 11}, kNE, {30, 10}, one, p);  // moved NE
   EXPECT_LT(right, left);
 }
 
+// Eq. 3.5 alone: the cap on each distance out of reach, no tie-break, H weighted 1 against G.
+AstarParams plain_equation_35() {
+  AstarParams p;
+  p.aggressive_k = 1.0;
+  p.aggressive_weight = 1.0;
+  p.aggressive_reach_cells = 1e6;
+  p.aggressive_tie_break = 0.0;
+  return p;
+}
+
 TEST(AggressiveHeuristic, CorrectedEquation35ByHand) {
-  const AstarParams p;  // k = 1
+  const AstarParams p = plain_equation_35();
   const Cell node{10, 10}, goal{30, 25};  // M = 35
+  const std::vector<IntruderAtStep> two{IntruderAtStep{{20, 10}, {-5, 0}},
+                                        IntruderAtStep{{10, 30}, {0, 5}}};
   // d1 = 10, d2 = 20: 35 + 1 * (2 * 100 - 30) = 205.
-  const std::vector<IntruderAtStep> two{{{20, 10}, {-5, 0}}, {{10, 30}, {0, 5}}};
-  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, goal, two, 100, p), 205.0);
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, two, 100, p), 205.0);
   // A 200-cell field: 35 + (400 - 30).
-  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, goal, two, 200, p), 405.0);
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, two, 200, p), 405.0);
   // One intruder: 35 + (200 - 10).
-  const std::vector<IntruderAtStep> one{{{20, 10}, {-5, 0}}};
-  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, goal, one, 100, p), 225.0);
+  const std::vector<IntruderAtStep> one{IntruderAtStep{{20, 10}, {-5, 0}}};
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, one, 100, p), 225.0);
   AstarParams half = p;
   half.aggressive_k = 0.5;
-  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, goal, two, 100, half), 35.0 + 0.5 * 170.0);
-  // The corrected form rewards approaching the goal: one cell nearer is one less.
-  EXPECT_DOUBLE_EQ(aggressive_heuristic({11, 10}, goal, one, 100, p),
-                   34.0 + (200.0 - 9.0));
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, two, 100, half), 35.0 + 0.5 * 170.0);
+  // The corrected form rewards approaching the goal: one cell nearer the goal (and the
+  // intruder) is 34 + (200 - 9).
+  EXPECT_DOUBLE_EQ(aggressive_heuristic({11, 10}, kE, goal, one, 100, p), 34.0 + (200.0 - 9.0));
   // The intruders' velocities do not enter Eq. 3.5.
-  const std::vector<IntruderAtStep> other_way{{{20, 10}, {5, 0}}};
-  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, goal, other_way, 100, p), 225.0);
+  const std::vector<IntruderAtStep> other_way{IntruderAtStep{{20, 10}, {5, 0}}};
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, other_way, 100, p), 225.0);
+  // No intruder: the goal distance.
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, {}, 100, p), 35.0);
+}
+
+TEST(AggressiveHeuristic, WeightCapAndTieBreakByHand) {
+  const Cell node{10, 10}, goal{30, 25};  // M = 35
+  const std::vector<IntruderAtStep> two{IntruderAtStep{{20, 10}, {-5, 0}},
+                                        IntruderAtStep{{10, 30}, {0, 5}}};
+  // Each distance capped at 12 cells: 10 + min(20, 12) = 22: 35 + (200 - 22).
+  AstarParams capped = plain_equation_35();
+  capped.aggressive_reach_cells = 12.0;
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, two, 100, capped), 213.0);
+  // The weight multiplies the whole of Eq. 3.5: 2 * (35 + 170).
+  AstarParams weighted = plain_equation_35();
+  weighted.aggressive_weight = 2.0;
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, two, 100, weighted), 410.0);
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, {}, 100, weighted), 70.0);
+  // Tie-break: moving NE, ahead of the west-bound intruder with it on the right
+  // (cross((1,1),(10,0)) = -10 < 0): + 0.05. Moving E (cross 0) or behind it: nothing.
+  AstarParams tie = plain_equation_35();
+  tie.aggressive_tie_break = 0.05;
+  const std::vector<IntruderAtStep> one{IntruderAtStep{{20, 10}, {-5, 0}}};
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kNE, goal, one, 100, tie), 225.05);
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kE, goal, one, 100, tie), 225.0);
+  const std::vector<IntruderAtStep> behind{IntruderAtStep{{20, 10}, {5, 0}}};
+  EXPECT_DOUBLE_EQ(aggressive_heuristic(node, kNE, goal, behind, 100, tie), 225.0);
 }
 
 }  // namespace

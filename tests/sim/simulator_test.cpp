@@ -30,8 +30,10 @@ TEST(Simulate, CrashBetweenSamplesIsACrash) {
   // 50 m/s each, 0.1 s ticks: 10 m closer per tick. 305 m apart, so after 30 ticks they are
   // 5 m apart and after 31 ticks 5 m apart the other way: no sample is within 4.11 m, but
   // they passed through each other.
-  const Scenario s = scenario({uav("a", {100, 250}, {{450, 250}}, 50.0),
-                               uav("b", {405, 250}, {{50, 250}}, 50.0)});
+  // A 2 km field, the pair in its middle: the field guard (one 130 m turn radius at 50 m/s)
+  // stays out of it.
+  const Scenario s = scenario({uav("a", {900, 1000}, {{1400, 1000}}, 50.0),
+                               uav("b", {1205, 1000}, {{600, 1000}}, 50.0)}, 2000.0);
   const RunOutput out = run(s, "none", Preset{}, true);
   ASSERT_TRUE(out.trace.has_value());
   EXPECT_GT(min_sample_distance(*out.trace, 0, 1), 4.11);
@@ -45,17 +47,19 @@ TEST(Simulate, CrashBetweenSamplesIsACrash) {
   EXPECT_EQ(c.uav_b, "b");
   EXPECT_NEAR(c.time_s, 3.1, 1e-9);  // the end of the tick in which they met
   EXPECT_NEAR(c.distance_m, 0.0, 1e-6);
-  EXPECT_NEAR(c.position_m.x, 252.5, 1e-6);
+  EXPECT_NEAR(c.position_m.x, 1052.5, 1e-6);
 }
 
 TEST(Simulate, SampleOnlyCheckWouldMissIt) {
-  // The same pair 4 m further apart never comes within 4.11 m at a sample either, and is
-  // still a crash; a pair that really misses by more than the crash distance is not.
-  const Scenario through = scenario({uav("a", {100, 250}, {{450, 250}}, 50.0),
-                                     uav("b", {406, 250}, {{50, 250}}, 50.0)});
-  EXPECT_EQ(run(through, "none").metrics.crashes, 1);
-  const Scenario offset = scenario({uav("a", {100, 250}, {{450, 250}}, 50.0),
-                                    uav("b", {405, 254.5}, {{50, 254.5}}, 50.0)});
+  // 305.5 m apart: 5.5 m, then 4.5 m the other way at the samples; still a crash. A pair
+  // that really misses by more than the crash distance is not.
+  const Scenario through = scenario({uav("a", {900, 1000}, {{1400, 1000}}, 50.0),
+                                     uav("b", {1205.5, 1000}, {{600, 1000}}, 50.0)}, 2000.0);
+  const RunOutput out = run(through, "none", Preset{}, true);
+  EXPECT_GT(min_sample_distance(*out.trace, 0, 1), 4.11);
+  EXPECT_EQ(out.metrics.crashes, 1);
+  const Scenario offset = scenario({uav("a", {900, 1000}, {{1400, 1000}}, 50.0),
+                                    uav("b", {1205, 1004.5}, {{600, 1004.5}}, 50.0)}, 2000.0);
   const RunOutput miss = run(offset, "none");
   EXPECT_EQ(miss.metrics.crashes, 0);
   EXPECT_NEAR(miss.metrics.min_separation_m, 4.5, 1e-6);
@@ -208,7 +212,6 @@ TEST(Simulate, HeadOnAndCrossingAreResolvedByTheConservativePlanner) {
     EXPECT_GT(m.planner_calls, 0);
     EXPECT_GT(m.nodes_expanded, 0);
     EXPECT_GE(m.plan_time_ms_p99, m.plan_time_ms_p50);
-    EXPECT_GT(m.conflicts + 1, 0);
   }
 }
 
@@ -216,6 +219,14 @@ TEST(Simulate, HeadOnIsResolvedByTheAggressivePlanner) {
   const Scenario head_on = scenario({uav("a", {100, 250}, {{400, 250}}),
                                      uav("b", {400, 250}, {{100, 250}})});
   const RunMetrics m = run(head_on, "astar-aggressive").metrics;
+  EXPECT_EQ(m.crashes, 0);
+  EXPECT_EQ(m.missions_completed, 2);
+}
+
+TEST(Simulate, CrossingIsResolvedByTheAggressivePlanner) {
+  const Scenario crossing = scenario({uav("a", {100, 250}, {{400, 250}}),
+                                      uav("b", {250, 100}, {{250, 400}})});
+  const RunMetrics m = run(crossing, "astar-aggressive").metrics;
   EXPECT_EQ(m.crashes, 0);
   EXPECT_EQ(m.missions_completed, 2);
 }

@@ -112,12 +112,6 @@ TEST(FlyTick, CirclesAtTheTurnRadius) {
   }
 }
 
-}  // namespace
-}  // namespace uavca
-
-namespace uavca {
-namespace {
-
 TEST(FlyTick, NearlyStraightTicksKeepTheSpeed) {
   // Guidance that has converged asks for turns of a few ulps to micro-radians every tick; the
   // arc flown must still be speed * dt long (no cancellation in the arc formula).

@@ -1,0 +1,132 @@
+// Every bad input of SPEC 8 through the real binary: exit status 2, a message on stderr that
+// names the field (and the UAV), nothing on stdout and no output file written.
+#include "e2e/cli.hpp"
+
+namespace uavca::e2e {
+namespace {
+
+struct BadScenario {
+  const char* name;
+  std::string text;
+  std::vector<std::string> must_name;
+};
+
+// A valid first UAV "alpha" and a second UAV "bravo" written by each case.
+std::string bravo(const std::string& uav, const std::string& top = "") {
+  return "{" + top + R"("uavs":[{"id":"alpha","start":[10,10],"waypoints":[[20,20]]},)" + uav + "]}";
+}
+const std::string kOk = R"("start":[100,100],"waypoints":[[200,200]])";
+
+class BadScenarioFile : public CliTest, public testing::WithParamInterface<BadScenario> {};
+
+TEST_P(BadScenarioFile, ExitsTwoNamingTheFieldAndWritesNothing) {
+  const BadScenario& b = GetParam();
+  const std::string f = write("bad.json", b.text);
+  const std::string trace = path("out.json");
+  for (const std::string& args :
+       {"simulate " + quoted(f) + " --planner none --json --trace " + quoted(trace),
+        "simulate " + quoted(f) + " --planner astar-conservative --json",
+        "detect " + quoted(f) + " --json"}) {
+    const CliResult r = run(args);
+    EXPECT_TRUE(r.exited) << args;
+    EXPECT_EQ(r.status, 2) << args << "\nstderr: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args << "\nstdout: " << r.out;
+    for (const auto& s : b.must_name) {
+      EXPECT_NE(r.err.find(s), std::string::npos) << "'" << s << "' in stderr: " << r.err;
+    }
+  }
+  EXPECT_FALSE(fs::exists(trace));
+  EXPECT_EQ(files(), std::vector<std::string>{"bad.json"});  // no temporary left either
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Spec8, BadScenarioFile,
+    testing::Values(
+        BadScenario{"unknown_top_level_key", bravo(R"({"id":"bravo",)" + kOk + "}", R"("extra":1,)"), {"extra"}},
+        BadScenario{"unknown_key_in_field", bravo(R"({"id":"bravo",)" + kOk + "}", R"("field":{"size":500},)"), {"field.size"}},
+        BadScenario{"unknown_key_in_uav", bravo(R"({"id":"bravo","colour":"red",)" + kOk + "}"), {"colour", "bravo"}},
+        BadScenario{"string_for_a_number", bravo(R"({"id":"bravo","speed_mps":"5",)" + kOk + "}"), {"speed_mps", "bravo"}},
+        BadScenario{"number_for_id", bravo(R"({"id":2,)" + kOk + "}"), {"uavs[1]", "id"}},
+        BadScenario{"nan", bravo(R"({"id":"bravo","start":[NaN,100],"waypoints":[[200,200]]})"), {"JSON"}},
+        BadScenario{"infinite", bravo(R"({"id":"bravo","start":[1e999,100],"waypoints":[[200,200]]})"), {"start", "bravo"}},
+        BadScenario{"start_outside", bravo(R"({"id":"bravo","start":[100,501],"waypoints":[[200,200]]})"), {"start", "bravo"}},
+        BadScenario{"waypoint_outside", bravo(R"({"id":"bravo","start":[100,100],"waypoints":[[200,200],[-1,3]]})"), {"waypoints[1]", "bravo"}},
+        BadScenario{"speed_zero", bravo(R"({"id":"bravo","speed_mps":0,)" + kOk + "}"), {"speed_mps", "bravo"}},
+        BadScenario{"speed_negative", bravo(R"({"id":"bravo","speed_mps":-1,)" + kOk + "}"), {"speed_mps", "bravo"}},
+        BadScenario{"turn_rate_zero", bravo(R"({"id":"bravo","max_turn_rate_dps":0,)" + kOk + "}"), {"max_turn_rate_dps", "bravo"}},
+        BadScenario{"turn_rate_negative", bravo(R"({"id":"bravo",)" + kOk + "}", R"("uav":{"max_turn_rate_dps":-3},)"), {"uav.max_turn_rate_dps"}},
+        BadScenario{"duplicate_ids", bravo(R"({"id":"alpha",)" + kOk + "}"), {"duplicate", "alpha"}},
+        BadScenario{"empty_waypoints", bravo(R"({"id":"bravo","start":[100,100],"waypoints":[]})"), {"waypoints", "bravo"}},
+        BadScenario{"missing_uavs", R"({"field":{"size_m":500}})", {"uavs"}},
+        BadScenario{"empty_uavs", R"({"uavs":[]})", {"uavs"}},
+        BadScenario{"not_json", "this is not json", {"JSON"}}),
+    [](const testing::TestParamInfo<BadScenario>& info) { return std::string(info.param.name); });
+
+class BadUsage : public CliTest {
+ protected:
+  void expect_usage_error(const std::string& args, const std::string& must_name = "") {
+    const CliResult r = run(args);
+    EXPECT_TRUE(r.exited) << args;
+    EXPECT_EQ(r.status, 2) << args << "\nstderr: " << r.err << "\nstdout: " << r.out;
+    EXPECT_FALSE(r.err.empty()) << args;
+    if (!must_name.empty()) {
+      EXPECT_NE(r.err.find(must_name), std::string::npos) << args << "\nstderr: " << r.err;
+    }
+  }
+};
+
+TEST_F(BadUsage, SimulateArgumentsExitTwoAndWriteNoTrace) {
+  const std::string f = write("head_on.json", kHeadOn);
+  const std::string trace = path("out.json");
+  const std::string base = "simulate " + quoted(f) + " --json --trace " + quoted(trace);
+  expect_usage_error(base + " --planner astar", "astar");
+  expect_usage_error(base + " --planner none --set no_such_key=1", "no_such_key");
+  expect_usage_error(base + " --planner none --set lookahead_s=-1", "lookahead_s");
+  expect_usage_error(base + " --planner none --set lookahead_s=abc", "lookahead_s");
+  expect_usage_error(base + " --planner none --set tick_s=nan", "tick_s");
+  expect_usage_error(base + " --planner none --set lookahead_s", "lookahead_s");
+  expect_usage_error(base + " --planner none --set crash_rule=sphere", "crash_rule");
+  expect_usage_error(base + " --planner astar-conservative --set alpha=-1", "alpha");
+  expect_usage_error(base + " --planner astar-conservative --set node_budget=1.5", "node_budget");
+  expect_usage_error(base + " --planner astar-aggressive --set alpha=3", "alpha");
+  expect_usage_error(base + " --planner none --set alpha=3", "alpha");
+  expect_usage_error(base + " --planner none --preset nosuch", "nosuch");
+  expect_usage_error(base + " --planner none --no-such-flag");
+  expect_usage_error(base + " --planner none,astar-conservative");  // --trace takes one run
+  EXPECT_FALSE(fs::exists(trace));
+  EXPECT_EQ(files(), std::vector<std::string>{"head_on.json"});
+}
+
+TEST_F(BadUsage, MissingFilesAndFolders) {
+  expect_usage_error("simulate " + quoted(path("nope.json")) + " --planner none", "nope.json");
+  expect_usage_error("detect " + quoted(path("nope.json")), "nope.json");
+  expect_usage_error("simulate " + quoted(dir_.string()) + " --planner none");  // a folder
+  const std::string f = write("head_on.json", kHeadOn);
+  expect_usage_error("simulate " + quoted(f) + " --planner none --trace " +
+                     quoted(path("no/such/dir/t.json")));
+  expect_usage_error("generate --uavs 4 --field 500 -o " + quoted(path("no/such/dir/s.json")));
+  EXPECT_EQ(files(), std::vector<std::string>{"head_on.json"});
+}
+
+TEST_F(BadUsage, CommandLineShape) {
+  expect_usage_error("");                    // no subcommand
+  expect_usage_error("fly");                 // unknown subcommand
+  expect_usage_error("simulate");            // no file
+  expect_usage_error("planners --bogus");    // unknown flag
+  expect_usage_error("detect --json");       // no file
+  expect_usage_error("generate --uavs 4");   // no -o
+}
+
+TEST_F(BadUsage, GenerateArgumentsExitTwoAndWriteNothing) {
+  const std::string out = quoted(path("s.json"));
+  expect_usage_error("generate --uavs 0 --field 500 -o " + out);
+  expect_usage_error("generate --uavs four --field 500 -o " + out);
+  expect_usage_error("generate --uavs 4 --field -5 -o " + out);
+  expect_usage_error("generate --uavs 4 --field 500 --seed abc -o " + out);
+  expect_usage_error("generate --uavs 4 --field 500 --set leg_m=0 -o " + out, "leg_m");
+  expect_usage_error("generate --uavs 4 --field 500 --set alpha=1 -o " + out, "alpha");
+  EXPECT_TRUE(files().empty());
+}
+
+}  // namespace
+}  // namespace uavca::e2e

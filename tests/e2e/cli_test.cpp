@@ -1,0 +1,152 @@
+// The command-line contract (SPEC 8) through the real binary: generate, planners, trace,
+// determinism, help.
+#include "e2e/cli.hpp"
+
+namespace uavca::e2e {
+namespace {
+
+class Cli : public CliTest {};
+
+// The metrics without the timings (plan_time_ms_*), which may differ from run to run.
+nlohmann::json without_timings(nlohmann::json m) {
+  for (auto it = m.begin(); it != m.end();) {
+    if (it.key().rfind("plan_time_ms_", 0) == 0) it = m.erase(it);
+    else ++it;
+  }
+  return m;
+}
+
+TEST_F(Cli, GenerateIsDeterministicAndNested) {
+  const std::string a = path("a.json"), b = path("b.json"), big = path("big.json");
+  ASSERT_EQ(run("generate --uavs 4 --field 500 --seed 3 -o " + quoted(a)).status, 0);
+  ASSERT_EQ(run("generate --uavs 4 --field 500 --seed 3 -o " + quoted(b)).status, 0);
+  ASSERT_EQ(run("generate --uavs 16 --field 500 --seed 3 -o " + quoted(big)).status, 0);
+  const std::string text_a = read_all(a);
+  ASSERT_FALSE(text_a.empty());
+  EXPECT_EQ(text_a, read_all(b));  // byte for byte
+  const auto ja = nlohmann::json::parse(text_a);
+  const auto jbig = nlohmann::json::parse(read_all(big));
+  ASSERT_EQ(ja["uavs"].size(), 4u);
+  ASSERT_EQ(jbig["uavs"].size(), 16u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(ja["uavs"][i], jbig["uavs"][i]) << i;
+  EXPECT_EQ(ja["field"]["size_m"], 500.0);
+  // Another seed is another scenario.
+  const std::string c = path("c.json");
+  ASSERT_EQ(run("generate --uavs 4 --field 500 --seed 4 -o " + quoted(c)).status, 0);
+  EXPECT_NE(read_all(c), text_a);
+}
+
+TEST_F(Cli, GeneratedFileIsAScenarioTheSimulatorReads) {
+  const std::string f = path("s.json");
+  ASSERT_EQ(run("generate --uavs 8 --field 1000 --seed 5 -o " + quoted(f)).status, 0);
+  const auto m = run_json("simulate " + quoted(f) + " --planner none --json");
+  EXPECT_EQ(m["uavs_total"], 8);
+  const auto d = run_json("detect " + quoted(f) + " --json");
+  EXPECT_EQ(d["pairs"], 28);
+}
+
+TEST_F(Cli, PlannersListsTheNamesAndParameters) {
+  const CliResult r = run("planners");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* s : {"none", "astar-conservative", "astar-aggressive", "alpha", "beta",
+                        "aggressive_k", "node_budget"}) {
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << " in:\n" << r.out;
+  }
+  const auto j = run_json("planners --json");
+  ASSERT_TRUE(j.is_array());
+  ASSERT_GE(j.size(), 3u);
+  EXPECT_EQ(j[0]["name"], "none");
+  EXPECT_EQ(j[1]["name"], "astar-conservative");
+  EXPECT_EQ(j[2]["name"], "astar-aggressive");
+}
+
+TEST_F(Cli, SimulateJsonHasEverySpec8Key) {
+  const std::string f = write("head_on.json", kHeadOn);
+  const auto m = run_json("simulate " + quoted(f) + " --planner astar-conservative --json");
+  for (const char* key : {"crashes", "crashed_uavs", "conflicts", "survival_rate",
+                          "deviation_ratio_mean", "min_separation_m", "missions_completed",
+                          "planner_calls", "plan_time_ms_p50", "plan_time_ms_p99", "fallbacks"}) {
+    EXPECT_TRUE(m.contains(key)) << key;
+  }
+  EXPECT_EQ(m["crash_rule"], "distance");
+}
+
+TEST_F(Cli, SimulateWithoutJsonPrintsATable) {
+  const std::string f = write("miss.json", kMiss20);
+  const CliResult r = run("simulate " + quoted(f) + " --planner none");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("conflicts"), std::string::npos);
+  EXPECT_NE(r.out.find("crash rule"), std::string::npos);
+}
+
+TEST_F(Cli, SeveralPlannersSideBySide) {
+  const std::string f = write("head_on.json", kHeadOn);
+  const auto j = run_json("simulate " + quoted(f) + " --planner none,astar-conservative --json");
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["planner"], "none");
+  EXPECT_EQ(j[1]["planner"], "astar-conservative");
+  EXPECT_GE(j[0]["crashes"].get<int>(), 1);
+  EXPECT_EQ(j[1]["crashes"], 0);
+}
+
+TEST_F(Cli, TraceWritesTheDocumentedFormat) {
+  const std::string f = write("head_on.json", kHeadOn);
+  const std::string out = path("trace.json");
+  const CliResult r =
+      run("simulate " + quoted(f) + " --planner astar-conservative --json --trace " + quoted(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto t = nlohmann::json::parse(read_all(out));
+  EXPECT_EQ(t["format"], "uavca-trace");
+  EXPECT_EQ(t["version"], 1);
+  ASSERT_EQ(t["uavs"].size(), 2u);
+  for (const auto& u : t["uavs"]) {
+    const auto& s = u["samples"];
+    ASSERT_TRUE(s.contains("t"));
+    const std::size_t n = s["t"].size();
+    EXPECT_GT(n, 100u);
+    for (const char* col : {"x", "y", "heading_deg", "phase"}) EXPECT_EQ(s[col].size(), n) << col;
+  }
+  // The trace's metrics are the printed ones.
+  EXPECT_EQ(without_timings(t["metrics"]), without_timings(nlohmann::json::parse(r.out)));
+  EXPECT_EQ(files(), (std::vector<std::string>{"head_on.json", "trace.json"}));  // no leftovers
+}
+
+TEST_F(Cli, SimulateTwiceGivesIdenticalOutputButTheTimings) {
+  const std::string f = path("s.json");
+  ASSERT_EQ(run("generate --uavs 16 --field 500 --seed 2 -o " + quoted(f)).status, 0);
+  for (const char* planner : {"none", "astar-conservative", "astar-aggressive"}) {
+    const std::string args = "simulate " + quoted(f) + " --planner " + planner + " --json";
+    const auto a = run_json(args);
+    const auto b = run_json(args);
+    EXPECT_EQ(without_timings(a), without_timings(b)) << planner;
+    EXPECT_TRUE(a.contains("plan_time_ms_p50"));
+  }
+}
+
+TEST_F(Cli, SetChangesAParameter) {
+  const std::string f = write("miss.json", kMiss20);
+  // With a 25 m crash distance the 20 m miss is a crash.
+  const auto m = run_json("simulate " + quoted(f) + " --planner none --json --set crash_distance_m=25");
+  EXPECT_GE(m["crashes"].get<int>(), 1);
+  const auto c = run_json("simulate " + quoted(f) + " --planner none --json --set crash_rule=cell");
+  EXPECT_EQ(c["crash_rule"], "cell");
+  // A planner's own parameter is accepted for that planner.
+  const auto a = run_json("simulate " + quoted(f) +
+                          " --planner astar-conservative --json --set alpha=4 --set node_budget=100");
+  EXPECT_EQ(a["planner"], "astar-conservative");
+}
+
+TEST_F(Cli, HelpAndVersionExitZero) {
+  for (const char* args : {"--help", "simulate --help", "generate --help", "detect --help",
+                           "planners --help", "--version"}) {
+    const CliResult r = run(args);
+    EXPECT_TRUE(r.exited) << args;
+    EXPECT_EQ(r.status, 0) << args;
+    EXPECT_FALSE(r.out.empty()) << args;
+  }
+  EXPECT_NE(run("--help").out.find("simulate"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace uavca::e2e

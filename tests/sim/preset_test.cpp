@@ -1,0 +1,83 @@
+// Presets: `thesis` is the defaults; every parameter can be changed by name, checked.
+#include "sim/preset.hpp"
+
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+
+namespace uavca {
+namespace {
+
+TEST(Preset, ThesisIsTheDefault) {
+  const Preset p = preset_by_name("thesis");
+  EXPECT_EQ(p.name, "thesis");
+  EXPECT_EQ(p.world.field_size_m, 500.0);
+  EXPECT_EQ(p.world.cell_m, 5.0);
+  EXPECT_EQ(p.world.speed_mps, 5.0);
+  EXPECT_EQ(p.world.max_turn_rate_dps, 22.0);
+  EXPECT_EQ(p.sim.tick_s, 0.1);
+  EXPECT_EQ(p.sim.step_s, 1.0);
+  EXPECT_EQ(p.sim.acceptance_radius_m, 10.0);
+  EXPECT_NEAR(p.sim.crash_distance_m, 3 * 1.37, 1e-12);
+  EXPECT_EQ(p.sim.crash(), CrashRule::kDistance);
+  EXPECT_EQ(p.detect.lookahead_s, 35.0);
+  EXPECT_EQ(p.generator.leg_m, 50.0);
+  EXPECT_EQ(p.generator.waypoints_per_uav, 4);
+  EXPECT_EQ(p.generator.direction_tries, 7);
+  EXPECT_EQ(preset_names(), std::vector<std::string>{"thesis"});
+  EXPECT_THROW((void)preset_by_name("thesis2"), InputError);
+}
+
+TEST(Preset, ApplyRoutesEachKeyToItsStruct) {
+  Preset p;
+  EXPECT_TRUE(p.apply({"lookahead_s", "20"}));
+  EXPECT_EQ(p.detect.lookahead_s, 20.0);
+  EXPECT_TRUE(p.apply({"tick_s", "0.05"}));
+  EXPECT_EQ(p.sim.tick_s, 0.05);
+  EXPECT_TRUE(p.apply({"speed_mps", "7"}));
+  EXPECT_EQ(p.world.speed_mps, 7.0);
+  EXPECT_TRUE(p.apply({"leg_m", "40"}));
+  EXPECT_EQ(p.generator.leg_m, 40.0);
+  EXPECT_TRUE(p.apply({"crash_rule", "cell"}));
+  EXPECT_EQ(p.sim.crash(), CrashRule::kCell);
+  EXPECT_FALSE(p.apply({"alpha", "3"}));  // a planner's parameter, not the preset's
+  EXPECT_FALSE(p.apply({"no_such_key", "3"}));
+}
+
+TEST(Preset, ApplyRejectsBadValuesNamingTheKey) {
+  Preset p;
+  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+           {"lookahead_s", "-1"}, {"tick_s", "0"}, {"crash_rule", "sphere"},
+           {"speed_mps", "0"}, {"max_turn_rate_dps", "nan"}, {"waypoints_per_uav", "1.5"}}) {
+    try {
+      (void)p.apply({key, value});
+      ADD_FAILURE() << key << "=" << value << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(p.detect.lookahead_s, 35.0);
+}
+
+TEST(Preset, DescribeListsEveryParameterOnce) {
+  const auto infos = Preset{}.describe();
+  std::set<std::string> names;
+  for (const auto& i : infos) {
+    EXPECT_TRUE(names.insert(i.name).second) << "listed twice: " << i.name;
+    EXPECT_FALSE(i.value.empty()) << i.name;
+    EXPECT_FALSE(i.range.empty()) << i.name;
+  }
+  for (const char* n : {"field_size_m", "cell_m", "speed_mps", "max_turn_rate_dps", "lookahead_s",
+                        "conflict_distance_m", "alert_range_m", "hold_s", "replan_period_s",
+                        "tick_s", "step_s", "acceptance_radius_m", "crash_distance_m",
+                        "crash_rule", "max_time_s", "leg_m", "waypoints_per_uav",
+                        "min_start_separation_m"}) {
+    EXPECT_TRUE(names.count(n)) << n;
+  }
+}
+
+}  // namespace
+}  // namespace uavca
