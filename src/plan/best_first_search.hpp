@@ -6,10 +6,10 @@
 // count of expanded nodes, not seconds, so results never depend on the machine's speed.
 #include <algorithm>
 #include <concepts>
+#include <functional>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
-#include <queue>
 #include <vector>
 
 #include "plan/node_table.hpp"
@@ -37,36 +37,52 @@ struct SearchResult {
   std::size_t nodes_expanded = 0;
 };
 
-template <SearchSpace S>
-[[nodiscard]] SearchResult<typename S::State> best_first_search(const S& space,
-                                                               const typename S::State& start,
-                                                               std::size_t node_budget) {
-  using State = typename S::State;
+// Ties in f go to the deeper node (larger g), as is usual for A* on grids: on the plateaus of
+// equal f that Manhattan heuristics make, first-in-first-out would expand the plateau
+// breadth-first. Remaining ties go first-in, first-out, so the result is deterministic.
+struct OpenEntry {
+  double f;
+  double g;
+  std::uint64_t order;
+  std::size_t node;
+  bool operator>(const OpenEntry& o) const {
+    if (f != o.f) return f > o.f;
+    if (g != o.g) return g < o.g;
+    return order > o.order;
+  }
+};
+
+// The memory of a search, kept by a planner between its searches so that a re-plan does not
+// allocate (and fault in) fresh pages every decision step. Holds no result between calls.
+template <class State>
+struct SearchWorkspace {
   struct Node {
     State state;
     double g;
     std::int64_t parent;
   };
-  // Ties in f go to the deeper node (larger g), as is usual for A* on grids: on the plateaus
-  // of equal f that Manhattan heuristics make, first-in-first-out would expand the plateau
-  // breadth-first. Remaining ties go first-in, first-out, so the result is deterministic.
-  struct Open {
-    double f;
-    double g;
-    std::uint64_t order;
-    std::size_t node;
-    bool operator>(const Open& o) const {
-      if (f != o.f) return f > o.f;
-      if (g != o.g) return g < o.g;
-      return order > o.order;
-    }
+  std::vector<Node> nodes;
+  std::vector<OpenEntry> open;  // a binary heap (std::push_heap / pop_heap, greater-than)
+  NodeTable seen;
+};
+
+template <SearchSpace S>
+[[nodiscard]] SearchResult<typename S::State> best_first_search(
+    const S& space, const typename S::State& start, std::size_t node_budget,
+    SearchWorkspace<typename S::State>& work) {
+  using State = typename S::State;
+  auto& nodes = work.nodes;
+  auto& open = work.open;
+  auto& seen = work.seen;
+  nodes.clear();
+  open.clear();
+  seen.clear();
+  const auto push_open = [&](const OpenEntry& e) {
+    open.push_back(e);
+    std::push_heap(open.begin(), open.end(), std::greater<>());
   };
 
   SearchResult<State> result;
-  std::vector<Node> nodes;
-  std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-  NodeTable seen(std::min<std::size_t>(node_budget, 2048));
-  nodes.reserve(std::min<std::size_t>(node_budget, 4096));
   std::uint64_t order = 0;
   std::size_t most_promising = 0;
   double least_h = std::numeric_limits<double>::infinity();
@@ -79,12 +95,13 @@ template <SearchSpace S>
 
   nodes.push_back({start, 0.0, -1});
   seen.at(space.key(start)).best_g = 0.0;
-  open.push({space.heuristic(start), 0.0, order++, 0});
+  push_open({space.heuristic(start), 0.0, order++, 0});
 
   while (!open.empty()) {
     // 1) take the open node of least f = g + h
-    const Open top = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<>());
+    const OpenEntry top = open.back();
+    open.pop_back();
     const State current = nodes[top.node].state;
     const double g = nodes[top.node].g;
     const std::uint64_t key = space.key(current);
@@ -117,12 +134,20 @@ template <SearchSpace S>
       if (entry.closed || entry.best_g <= next_g) return;
       entry.best_g = next_g;
       nodes.push_back({next, next_g, std::int64_t(top.node)});
-      open.push({next_g + space.heuristic(next), next_g, order++, nodes.size() - 1});
+      push_open({next_g + space.heuristic(next), next_g, order++, nodes.size() - 1});
     });
   }
   result.outcome = SearchOutcome::kExhausted;
   path_to(most_promising);
   return result;
+}
+
+template <SearchSpace S>
+[[nodiscard]] SearchResult<typename S::State> best_first_search(const S& space,
+                                                               const typename S::State& start,
+                                                               std::size_t node_budget) {
+  SearchWorkspace<typename S::State> work;
+  return best_first_search(space, start, node_budget, work);
 }
 
 }  // namespace uavca

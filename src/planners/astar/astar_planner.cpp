@@ -124,7 +124,7 @@ class SpaceTimeGrid {
       const double elapsed = s.elapsed_s + length_cells * field_.cell_m / speed_mps_;
       const State n{next, heading, elapsed, step_of(elapsed)};
       const int to_step = n.step;
-      if (danger_.blocked(next, to_step) || danger_.swaps(s.cell, from_step, next, to_step)) continue;
+      if (danger_.move_blocked(s.cell, from_step, next, to_step)) continue;
       visit(n, length_cells);
     }
   }
@@ -146,6 +146,15 @@ int nearest_heading_index(double heading_rad) {
 
 }  // namespace
 
+struct AstarPlanner::Workspace {
+  SearchWorkspace<SpaceTimeState> search;
+};
+
+AstarPlanner::AstarPlanner(HeuristicKind kind, const AstarParams& params)
+    : kind_(kind), params_(params), work_(std::make_unique<Workspace>()) {}
+
+AstarPlanner::~AstarPlanner() = default;
+
 PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
   const DangerGrid danger(field, request.intruders, request.step_s, params_.danger_radius_cells);
@@ -153,7 +162,7 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
                              nearest_heading_index(request.own.heading_rad), 0.0, 0};
-  const auto search = best_first_search(space, start, std::size_t(params_.node_budget));
+  const auto search = best_first_search(space, start, std::size_t(params_.node_budget), work_->search);
 
   PlanResult result;
   result.nodes_expanded = search.nodes_expanded;

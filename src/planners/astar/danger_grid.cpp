@@ -58,4 +58,15 @@ bool DangerGrid::swaps(Cell from, int step_from, Cell to, int step_to) const {
   return false;
 }
 
+bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) const {
+  const auto before = at(step_from);
+  const auto after = at(step_to);
+  for (std::size_t i = 0; i < intruders_.size(); ++i) {
+    const Cell c = after[i].cell;
+    if (std::abs(c.ix - to.ix) <= radius_cells_ && std::abs(c.iy - to.iy) <= radius_cells_) return true;
+    if (c == from && before[i].cell == to) return true;
+  }
+  return false;
+}
+
 }  // namespace uavca

@@ -39,6 +39,8 @@ class DangerGrid {
   [[nodiscard]] bool blocked(Cell cell, int step) const;
   // A move from `from` (at step_from) to `to` (at step_to) that an intruder makes the other way.
   [[nodiscard]] bool swaps(Cell from, int step_from, Cell to, int step_to) const;
+  // blocked(to, step_to) or swaps(...): the check of one move, in one pass over the intruders.
+  [[nodiscard]] bool move_blocked(Cell from, int step_from, Cell to, int step_to) const;
 
  private:
   std::span<const IntruderAtStep> extend_to(std::size_t step) const;
