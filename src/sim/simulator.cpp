@@ -120,19 +120,24 @@ class Run {
       f.cell_at_last_step = field.cell_of(f.pose.position);
     }
 
-    const auto pairs = predict_pairs(tracks, detect_);
-    std::vector<char> threat(airborne.size(), 0), in_alert(airborne.size(), 0);
-    for (const auto& p : pairs) {
+    // Pairs come in (own, intruder) index order, so each UAV's list of the UAVs inside its
+    // alert range is in scenario order: the planner sees the same intruders in the same order
+    // on every run.
+    std::vector<char> threat(airborne.size(), 0);
+    std::vector<std::vector<std::size_t>> in_alert(airborne.size());
+    for (const auto& p : predict_pairs(tracks, detect_)) {
       if (p.cpa.range_m < detect_.conflict_distance_m) ++metrics_.conflicts;
-      if (p.in_alert) in_alert[p.own] = in_alert[p.intruder] = 1;
-      if (p.conflict && p.in_alert) threat[p.own] = threat[p.intruder] = 1;
+      if (!p.in_alert) continue;
+      in_alert[p.own].push_back(p.intruder);
+      in_alert[p.intruder].push_back(p.own);
+      if (p.conflict) threat[p.own] = threat[p.intruder] = 1;
     }
 
     std::vector<Track> intruders;
     for (std::size_t a = 0; a < airborne.size(); ++a) {
       Flight& f = flights_[airborne[a]];
       const bool was_avoiding = f.avoiding();
-      if (!f.hold.update(now, threat[a] != 0, in_alert[a] != 0, detect_)) {
+      if (!f.hold.update(now, threat[a] != 0, !in_alert[a].empty(), detect_)) {
         f.pursuit = PathPursuit();
         continue;
       }
@@ -141,11 +146,7 @@ class Run {
       f.steps_since_plan = 0;
 
       intruders.clear();
-      for (std::size_t b = 0; b < airborne.size(); ++b) {
-        if (b != a && distance(tracks[a].position_m, tracks[b].position_m) <= detect_.alert_range_m) {
-          intruders.push_back(tracks[b]);
-        }
-      }
+      for (const std::size_t b : in_alert[a]) intruders.push_back(tracks[b]);
       PlanRequest request;
       request.field = &field;
       request.now_s = now;
