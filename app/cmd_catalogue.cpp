@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -15,7 +14,11 @@ namespace {
 nlohmann::json params_json(const std::vector<ParamInfo>& params) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& p : params) {
-    list.push_back({{"name", p.name}, {"unit", p.unit}, {"range", p.range}, {"default", p.value}, {"doc", p.doc}});
+    list.push_back({{"name", p.name},
+                    {"unit", p.unit},
+                    {"range", p.range},
+                    {"default", p.value},
+                    {"doc", p.doc}});
   }
   return list;
 }
@@ -31,7 +34,10 @@ int run_planners(bool json) {
   if (json) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& e : planner_registry()) {
-      list.push_back({{"name", e.name}, {"summary", e.summary}, {"source", e.source}, {"params", params_json(e.params)}});
+      list.push_back({{"name", e.name},
+                      {"summary", e.summary},
+                      {"source", e.source},
+                      {"params", params_json(e.params)}});
     }
     std::cout << list.dump(2) << "\n";
     return 0;
@@ -41,7 +47,8 @@ int run_planners(bool json) {
     if (e.params.empty()) {
       std::printf("    (no parameters)\n");
     } else {
-      std::printf("    %-24s %-10s %-8s %-18s %s\n", "parameter", "default", "unit", "range", "meaning");
+      std::printf("    %-24s %-10s %-8s %-18s %s\n", "parameter", "default", "unit", "range",
+                  "meaning");
       print_params(e.params);
     }
     std::printf("\n");
@@ -52,11 +59,13 @@ int run_planners(bool json) {
 int run_params(const RunOptions& run, bool json) {
   const Preset preset = run.resolve(nullptr);
   if (json) {
-    std::cout << nlohmann::json{{"preset", preset.name}, {"params", params_json(preset.describe())}}.dump(2) << "\n";
+    std::cout << nlohmann::json{{"preset", preset.name}, {"params", params_json(preset.describe())}}
+                     .dump(2)
+              << "\n";
     return 0;
   }
-  std::printf("preset %s\n    %-24s %-10s %-8s %-18s %s\n", preset.name.c_str(), "parameter", "value",
-              "unit", "range", "meaning");
+  std::printf("preset %s\n    %-24s %-10s %-8s %-18s %s\n", preset.name.c_str(), "parameter",
+              "value", "unit", "range", "meaning");
   print_params(preset.describe());
   return 0;
 }
@@ -68,11 +77,14 @@ void add_catalogue(CLI::App& app, Action& action) {
       "planners", "List every planner: its name, what it is, and its parameters with defaults.");
   auto planners_json = std::make_shared<bool>(false);
   planners->add_flag("--json", *planners_json, "print JSON");
-  planners->callback([planners_json, &action] { action = [planners_json] { return run_planners(*planners_json); }; });
+  planners->callback([planners_json, &action] {
+    action = [planners_json] { return run_planners(*planners_json); };
+  });
 
   auto* params = app.add_subcommand(
-      "params", "List the simulation parameters of a preset (what --set can change besides a "
-                "planner's own), with their values.");
+      "params",
+      "List the simulation parameters of a preset (what --set can change besides a "
+      "planner's own), with their values.");
   auto run = std::make_shared<RunOptions>();
   auto params_json_flag = std::make_shared<bool>(false);
   params->add_flag("--json", *params_json_flag, "print JSON");

@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -50,15 +49,17 @@ int run_detect(const DetectOptions& o) {
     std::cout << doc.dump(2) << "\n";
     return 0;
   }
-  std::printf("%zu UAVs, %zu pairs; conflict: 0 <= tau <= %.1f s and miss < %.1f m (or range < it)\n",
-              s.uavs.size(), pairs.size(), preset.detect.lookahead_s, preset.detect.conflict_distance_m);
-  std::printf("%-12s %-12s %10s %12s %10s %9s %6s\n", "uav_a", "uav_b", "tau_s", "miss_m", "range_m",
-              "conflict", "alert");
+  std::printf(
+      "%zu UAVs, %zu pairs; conflict: 0 <= tau <= %.1f s and miss < %.1f m (or range < it)\n",
+      s.uavs.size(), pairs.size(), preset.detect.lookahead_s, preset.detect.conflict_distance_m);
+  std::printf("%-12s %-12s %10s %12s %10s %9s %6s\n", "uav_a", "uav_b", "tau_s", "miss_m",
+              "range_m", "conflict", "alert");
   for (const auto& row : list) {
-    std::printf("%-12s %-12s %10.2f %12.2f %10.2f %9s %6s\n", row["uav_a"].get<std::string>().c_str(),
-                row["uav_b"].get<std::string>().c_str(), row["tau_s"].get<double>(),
-                row["miss_distance_m"].get<double>(), row["range_m"].get<double>(),
-                row["conflict"].get<bool>() ? "yes" : "no", row["in_alert_range"].get<bool>() ? "yes" : "no");
+    std::printf("%-12s %-12s %10.2f %12.2f %10.2f %9s %6s\n",
+                row["uav_a"].get<std::string>().c_str(), row["uav_b"].get<std::string>().c_str(),
+                row["tau_s"].get<double>(), row["miss_distance_m"].get<double>(),
+                row["range_m"].get<double>(), row["conflict"].get<bool>() ? "yes" : "no",
+                row["in_alert_range"].get<bool>() ? "yes" : "no");
   }
   if (list.empty()) std::printf("(no predicted conflict)\n");
   return 0;
@@ -69,8 +70,9 @@ int run_detect(const DetectOptions& o) {
 void add_detect(CLI::App& app, Action& action) {
   auto o = std::make_shared<DetectOptions>();
   auto* cmd = app.add_subcommand(
-      "detect", "Print the predicted conflicts between the scenario's UAVs as they stand at time 0 "
-                "(pair, tau, miss distance, current range), as the detector sees them.");
+      "detect",
+      "Print the predicted conflicts between the scenario's UAVs as they stand at time 0 "
+      "(pair, tau, miss distance, current range), as the detector sees them.");
   cmd->add_option("file", o->file, "scenario file (JSON)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--all", o->all, "list every pair, not only those in conflict");

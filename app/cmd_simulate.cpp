@@ -2,7 +2,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -37,11 +36,15 @@ std::string cell_text(const nlohmann::json& v) {
 }
 
 void print_table(const std::vector<nlohmann::json>& results) {
-  static const char* const kRows[] = {
-      "uavs_total", "crashes", "crashed_uavs", "survival_rate", "conflicts", "deviation_ratio_mean",
-      "deviation_ratio_max", "min_separation_m", "missions_completed", "time_to_complete_s_mean",
-      "duration_s", "planner_calls", "plan_time_ms_p50", "plan_time_ms_p99", "nodes_expanded",
-      "fallbacks", "boundary_clamps"};
+  static const char* const kRows[] = {"uavs_total",          "crashes",
+                                      "crashed_uavs",        "survival_rate",
+                                      "conflicts",           "deviation_ratio_mean",
+                                      "deviation_ratio_max", "min_separation_m",
+                                      "missions_completed",  "time_to_complete_s_mean",
+                                      "duration_s",          "planner_calls",
+                                      "plan_time_ms_p50",    "plan_time_ms_p99",
+                                      "nodes_expanded",      "fallbacks",
+                                      "boundary_clamps"};
   std::printf("%-24s", "metric");
   for (const auto& r : results) std::printf(" %20s", r["planner"].get<std::string>().c_str());
   std::printf("\n");
@@ -74,7 +77,9 @@ int run_simulate(const SimulateOptions& o) {
   for (const auto& ov : planner_overrides) {
     bool used = false;
     for (const auto& [entry, factory] : runs) used = used || entry->accepts(ov.key);
-    if (!used) throw InputError("unknown parameter '" + ov.key + "' (see `uavca params` and `uavca planners`)");
+    if (!used)
+      throw InputError("unknown parameter '" + ov.key +
+                       "' (see `uavca params` and `uavca planners`)");
   }
   if (!o.trace.empty()) {
     if (runs.size() != 1) throw InputError("--trace takes a run of one planner");
@@ -85,7 +90,8 @@ int run_simulate(const SimulateOptions& o) {
   for (const auto& [entry, factory] : runs) {
     const RunOutput out = simulate(scenario, preset, factory, {entry->name, !o.trace.empty()});
     results.push_back(metrics_to_json(out.metrics));
-    if (out.trace) write_file_atomically(o.trace, trace_to_json(scenario, preset, out.metrics, *out.trace));
+    if (out.trace)
+      write_file_atomically(o.trace, trace_to_json(scenario, preset, out.metrics, *out.trace));
   }
   if (o.json) {
     std::cout << (results.size() == 1 ? results.front() : nlohmann::json(results)).dump(2) << "\n";
@@ -100,11 +106,13 @@ int run_simulate(const SimulateOptions& o) {
 void add_simulate(CLI::App& app, Action& action) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand(
-      "simulate", "Fly a scenario with a planner and print the metrics (SPEC 5). Several "
-                  "planners (--planner a,b or repeated) run the same scenario side by side.");
+      "simulate",
+      "Fly a scenario with a planner and print the metrics (SPEC 5). Several "
+      "planners (--planner a,b or repeated) run the same scenario side by side.");
   cmd->add_option("file", o->file, "scenario file (JSON)")->required();
   cmd->add_option("--planner", o->planners, "planner name(s); `uavca planners` lists them")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object (an array for several planners)");
   cmd->add_option("--trace", o->trace, "write every UAV's flown trajectory (docs/trace-format.md)");
   o->run.add_to(*cmd);

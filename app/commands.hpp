@@ -2,9 +2,8 @@
 // The command line's subcommands. Each `add_*` registers a subcommand on the app and the
 // action to run when it is chosen; actions return the exit status (SPEC 8: 0 success, 2 bad
 // input or usage, 1 anything else) and let InputError propagate to main.
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace uavca::app {
 

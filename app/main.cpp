@@ -1,17 +1,17 @@
 // uavca: multi-UAV collision avoidance, the command line. The only place that prints and the
 // only place that turns errors into exit statuses.
+#include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"uavca: simulate fixed-wing UAVs flying waypoint missions in shared airspace, "
-               "detect conflicts by closest point of approach, and resolve them with pluggable "
-               "planners."};
+  CLI::App app{
+      "uavca: simulate fixed-wing UAVs flying waypoint missions in shared airspace, "
+      "detect conflicts by closest point of approach, and resolve them with pluggable "
+      "planners."};
   app.set_version_flag("--version", "uavca 0.1.0");
   app.require_subcommand(1);
   uavca::app::Action action;

@@ -6,8 +6,9 @@ namespace uavca::app {
 
 void RunOptions::add_to(CLI::App& command) {
   command.add_option("--preset", preset, "parameter preset (thesis)")->capture_default_str();
-  command.add_option("--set", sets, "override a parameter: --set key=value (repeatable); "
-                                    "`uavca params` and `uavca planners` list them");
+  command.add_option("--set", sets,
+                     "override a parameter: --set key=value (repeatable); "
+                     "`uavca params` and `uavca planners` list them");
 }
 
 Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const {

@@ -1,10 +1,9 @@
 #pragma once
 // What every command that runs the world shares: a preset and `--set key=value` overrides,
 // split between the preset's parameters and the planner's.
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "core/params.hpp"
 #include "sim/preset.hpp"

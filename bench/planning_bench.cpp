@@ -73,13 +73,15 @@ void BM_AstarReplan(benchmark::State& state, const char* planner) {
     const auto started = std::chrono::steady_clock::now();
     const PlanResult result = p->plan(r);
     call_us.push_back(
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started).count());
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started)
+            .count());
     nodes += std::int64_t(result.nodes_expanded);
     fallbacks += is_fallback(result.status) ? 1 : 0;
     benchmark::DoNotOptimize(result);
   }
   state.counters["nodes/plan"] = benchmark::Counter(double(nodes) / double(state.iterations()));
-  state.counters["fallback_rate"] = benchmark::Counter(double(fallbacks) / double(state.iterations()));
+  state.counters["fallback_rate"] =
+      benchmark::Counter(double(fallbacks) / double(state.iterations()));
   // The distribution of single calls: the real-time question is the slow re-plan, not the mean.
   std::sort(call_us.begin(), call_us.end());
   state.counters["p50_us"] = call_us[call_us.size() / 2];

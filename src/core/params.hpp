@@ -17,8 +17,8 @@ namespace uavca {
 struct ParamInfo {
   std::string name;
   std::string unit;
-  std::string range;   // e.g. "[0, 100]" or "cell|distance"
-  std::string value;   // the value in the struct it was described from (the default)
+  std::string range;  // e.g. "[0, 100]" or "cell|distance"
+  std::string value;  // the value in the struct it was described from (the default)
   std::string doc;
 };
 
@@ -79,9 +79,12 @@ class ParamTable {
       throw_param_error(name, "'" + std::string(text) + "' is not one of " + range_text(*e));
     }
     if (std::holds_alternative<bool P::*>(e->field)) {
-      if (text == "true" || text == "1") params.*std::get<bool P::*>(e->field) = true;
-      else if (text == "false" || text == "0") params.*std::get<bool P::*>(e->field) = false;
-      else throw_param_error(name, "expected true or false, got '" + std::string(text) + "'");
+      if (text == "true" || text == "1")
+        params.*std::get<bool P::*>(e->field) = true;
+      else if (text == "false" || text == "0")
+        params.*std::get<bool P::*>(e->field) = false;
+      else
+        throw_param_error(name, "expected true or false, got '" + std::string(text) + "'");
       return;
     }
     const double v = parse_finite_double(name, text);

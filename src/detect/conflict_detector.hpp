@@ -27,8 +27,8 @@ struct PairPrediction {
   std::size_t own = 0;
   std::size_t intruder = 0;
   ClosestApproach cpa;
-  bool conflict = false;   // predicted loss of the conflict distance within the lookahead
-  bool in_alert = false;   // intruder inside the alert range
+  bool conflict = false;  // predicted loss of the conflict distance within the lookahead
+  bool in_alert = false;  // intruder inside the alert range
 };
 
 [[nodiscard]] bool predicts_conflict(const ClosestApproach& cpa, const DetectParams& params);

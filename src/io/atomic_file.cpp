@@ -1,8 +1,9 @@
 #include "io/atomic_file.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "core/error.hpp"
 

@@ -15,8 +15,11 @@ json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 json metrics_to_json(const RunMetrics& m) {
   json crashes = json::array();
   for (const auto& c : m.crash_events) {
-    crashes.push_back({{"time_s", c.time_s}, {"uav_a", c.uav_a}, {"uav_b", c.uav_b},
-                       {"position_m", {c.position_m.x, c.position_m.y}}, {"distance_m", c.distance_m}});
+    crashes.push_back({{"time_s", c.time_s},
+                       {"uav_a", c.uav_a},
+                       {"uav_b", c.uav_b},
+                       {"position_m", {c.position_m.x, c.position_m.y}},
+                       {"distance_m", c.distance_m}});
   }
   json uavs = json::array();
   for (const auto& u : m.uavs) {

@@ -4,10 +4,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
@@ -46,8 +45,10 @@ std::string mark_non_finite_numbers(std::string_view text) {
     const char c = text[i];
     if (in_string) {
       out += c;
-      if (c == '\\' && i + 1 < text.size()) out += text[++i];
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < text.size())
+        out += text[++i];
+      else if (c == '"')
+        in_string = false;
       ++i;
       continue;
     }
@@ -59,7 +60,9 @@ std::string mark_non_finite_numbers(std::string_view text) {
     }
     if (c == '-' || (c >= '0' && c <= '9')) {
       std::size_t j = i + 1;
-      while (j < text.size() && std::string_view("0123456789+-.eE").find(text[j]) != std::string_view::npos) ++j;
+      while (j < text.size() &&
+             std::string_view("0123456789+-.eE").find(text[j]) != std::string_view::npos)
+        ++j;
       const std::string token(text.substr(i, j - i));
       if (std::isinf(std::strtod(token.c_str(), nullptr))) {
         out += kNonFiniteJson;
@@ -75,7 +78,9 @@ std::string mark_non_finite_numbers(std::string_view text) {
   return out;
 }
 
-bool is_non_finite_marker(const json& v) { return v.is_string() && v.get_ref<const std::string&>() == kNonFinite; }
+bool is_non_finite_marker(const json& v) {
+  return v.is_string() && v.get_ref<const std::string&>() == kNonFinite;
+}
 
 std::string type_name(const json& v) {
   if (v.is_number()) return "a number";
@@ -160,7 +165,8 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
     only_keys(where, "uav", u, {"speed_mps", "max_turn_rate_dps"});
     if (u.contains("speed_mps")) spec.speed_mps = positive(where, "uav.speed_mps", u["speed_mps"]);
     if (u.contains("max_turn_rate_dps")) {
-      spec.max_turn_rate_rad_s = deg_to_rad(positive(where, "uav.max_turn_rate_dps", u["max_turn_rate_dps"]));
+      spec.max_turn_rate_rad_s =
+          deg_to_rad(positive(where, "uav.max_turn_rate_dps", u["max_turn_rate_dps"]));
     }
   }
 
@@ -176,30 +182,36 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
     if (u.is_object() && u.contains("id") && u["id"].is_string()) {
       path += " (id \"" + u["id"].get<std::string>() + "\")";
     }
-    only_keys(where, path, u, {"id", "start", "heading_deg", "waypoints", "speed_mps", "max_turn_rate_dps"});
+    only_keys(where, path, u,
+              {"id", "start", "heading_deg", "waypoints", "speed_mps", "max_turn_rate_dps"});
     UavMission m;
     m.spec = spec;
     if (!u.contains("id")) where.fail(path + ".id", "missing");
-    if (!u["id"].is_string()) where.fail(path + ".id", "expected a string, got " + type_name(u["id"]));
+    if (!u["id"].is_string())
+      where.fail(path + ".id", "expected a string, got " + type_name(u["id"]));
     m.id = u["id"].get<std::string>();
     if (m.id.empty()) where.fail(path + ".id", "empty");
     if (!ids.insert(m.id).second) where.fail(path + ".id", "duplicate id \"" + m.id + "\"");
     if (!u.contains("start")) where.fail(path + ".start", "missing");
     m.start = point(where, path + ".start", u["start"], scenario.field);
     if (u.contains("heading_deg")) {
-      m.heading_rad = wrap_two_pi(deg_to_rad(number(where, path + ".heading_deg", u["heading_deg"])));
+      m.heading_rad =
+          wrap_two_pi(deg_to_rad(number(where, path + ".heading_deg", u["heading_deg"])));
     }
-    if (u.contains("speed_mps")) m.spec.speed_mps = positive(where, path + ".speed_mps", u["speed_mps"]);
+    if (u.contains("speed_mps"))
+      m.spec.speed_mps = positive(where, path + ".speed_mps", u["speed_mps"]);
     if (u.contains("max_turn_rate_dps")) {
       m.spec.max_turn_rate_rad_s =
           deg_to_rad(positive(where, path + ".max_turn_rate_dps", u["max_turn_rate_dps"]));
     }
     if (!u.contains("waypoints")) where.fail(path + ".waypoints", "missing");
     const json& wps = u["waypoints"];
-    if (!wps.is_array()) where.fail(path + ".waypoints", "expected an array, got " + type_name(wps));
+    if (!wps.is_array())
+      where.fail(path + ".waypoints", "expected an array, got " + type_name(wps));
     if (wps.empty()) where.fail(path + ".waypoints", "empty: a mission needs a waypoint");
     for (std::size_t w = 0; w < wps.size(); ++w) {
-      m.waypoints.push_back(point(where, path + ".waypoints[" + std::to_string(w) + "]", wps[w], scenario.field));
+      m.waypoints.push_back(
+          point(where, path + ".waypoints[" + std::to_string(w) + "]", wps[w], scenario.field));
     }
     scenario.uavs.push_back(std::move(m));
   }

@@ -1,7 +1,6 @@
 #include "io/trace_json.hpp"
 
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
 #include "core/angle.hpp"
@@ -17,8 +16,8 @@ double mm(double v) { return std::round(v * 1000.0) / 1000.0; }
 
 }  // namespace
 
-std::string trace_to_json(const Scenario& scenario, const Preset& preset,
-                          const RunMetrics& metrics, const Trace& trace) {
+std::string trace_to_json(const Scenario& scenario, const Preset& preset, const RunMetrics& metrics,
+                          const Trace& trace) {
   json params = json::object();
   for (const auto& p : preset.describe()) params[p.name] = p.value;
 
@@ -36,18 +35,20 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset,
     }
     json wps = json::array();
     for (const Vec2 w : m.waypoints) wps.push_back({w.x, w.y});
-    uavs.push_back({{"id", m.id},
-                    {"start", {m.start.x, m.start.y}},
-                    {"waypoints", std::move(wps)},
-                    {"speed_mps", m.spec.speed_mps},
-                    {"max_turn_rate_dps", rad_to_deg(m.spec.max_turn_rate_rad_s)},
-                    {"samples", {{"t", t}, {"x", x}, {"y", y}, {"heading_deg", h}, {"phase", phase}}}});
+    uavs.push_back(
+        {{"id", m.id},
+         {"start", {m.start.x, m.start.y}},
+         {"waypoints", std::move(wps)},
+         {"speed_mps", m.spec.speed_mps},
+         {"max_turn_rate_dps", rad_to_deg(m.spec.max_turn_rate_rad_s)},
+         {"samples", {{"t", t}, {"x", x}, {"y", y}, {"heading_deg", h}, {"phase", phase}}}});
   }
   json plans = json::array();
   for (const auto& p : trace.plans) {
     json path = json::array();
     for (const Vec2 q : p.path_m) path.push_back({mm(q.x), mm(q.y)});
-    plans.push_back({{"t", mm(p.time_s)}, {"uav", scenario.uavs[p.uav].id}, {"path", std::move(path)}});
+    plans.push_back(
+        {{"t", mm(p.time_s)}, {"uav", scenario.uavs[p.uav].id}, {"path", std::move(path)}});
   }
   json doc = {{"format", "uavca-trace"},
               {"version", kTraceFormatVersion},

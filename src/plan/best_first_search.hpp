@@ -6,9 +6,9 @@
 // count of expanded nodes, not seconds, so results never depend on the machine's speed.
 #include <algorithm>
 #include <concepts>
-#include <functional>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -144,8 +144,8 @@ template <SearchSpace S>
 
 template <SearchSpace S>
 [[nodiscard]] SearchResult<typename S::State> best_first_search(const S& space,
-                                                               const typename S::State& start,
-                                                               std::size_t node_budget) {
+                                                                const typename S::State& start,
+                                                                std::size_t node_budget) {
   SearchWorkspace<typename S::State> work;
   return best_first_search(space, start, node_budget, work);
 }

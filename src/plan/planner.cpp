@@ -4,10 +4,14 @@ namespace uavca {
 
 std::string_view to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kPlanned: return "planned";
-    case PlanStatus::kKeepRoute: return "keep_route";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kBudgetExhausted: return "budget_exhausted";
+    case PlanStatus::kPlanned:
+      return "planned";
+    case PlanStatus::kKeepRoute:
+      return "keep_route";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kBudgetExhausted:
+      return "budget_exhausted";
   }
   return "unknown";
 }

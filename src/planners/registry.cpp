@@ -48,9 +48,9 @@ PlannerEntry none_entry() {
 }  // namespace
 
 const std::vector<PlannerEntry>& planner_registry() {
-  static const std::vector<PlannerEntry> registry{
-      none_entry(), astar_entry(HeuristicKind::kConservative),
-      astar_entry(HeuristicKind::kAggressive)};
+  static const std::vector<PlannerEntry> registry{none_entry(),
+                                                  astar_entry(HeuristicKind::kConservative),
+                                                  astar_entry(HeuristicKind::kAggressive)};
   return registry;
 }
 

@@ -60,8 +60,10 @@ double guard_field(const Field& field, const Pose& pose, double commanded_rad,
   // turn radii, and turning away from one wall must not carry it into the other.
   {
     const double corner_reach = 2.0 * turn_radius_m + kSlack_m;
-    const Vec2 nx = p.x < corner_reach ? Vec2{1, 0} : (field.size_m - p.x < corner_reach ? Vec2{-1, 0} : Vec2{});
-    const Vec2 ny = p.y < corner_reach ? Vec2{0, 1} : (field.size_m - p.y < corner_reach ? Vec2{0, -1} : Vec2{});
+    const Vec2 nx = p.x < corner_reach ? Vec2{1, 0}
+                                       : (field.size_m - p.x < corner_reach ? Vec2{-1, 0} : Vec2{});
+    const Vec2 ny = p.y < corner_reach ? Vec2{0, 1}
+                                       : (field.size_m - p.y < corner_reach ? Vec2{0, -1} : Vec2{});
     if (norm2(nx) > 0.0 && norm2(ny) > 0.0 && dot(current, nx) < 0.0 && dot(current, ny) < 0.0) {
       return heading_of(nx + ny);
     }

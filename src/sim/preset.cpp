@@ -38,18 +38,24 @@ const ParamTable<WorldDefaults>& WorldDefaults::table() {
 }
 
 bool Preset::apply(const ParamOverride& o) {
-  if (WorldDefaults::table().has(o.key)) WorldDefaults::table().set(world, o.key, o.value);
-  else if (DetectParams::table().has(o.key)) DetectParams::table().set(detect, o.key, o.value);
-  else if (SimParams::table().has(o.key)) SimParams::table().set(sim, o.key, o.value);
-  else if (GeneratorParams::table().has(o.key)) GeneratorParams::table().set(generator, o.key, o.value);
-  else return false;
+  if (WorldDefaults::table().has(o.key))
+    WorldDefaults::table().set(world, o.key, o.value);
+  else if (DetectParams::table().has(o.key))
+    DetectParams::table().set(detect, o.key, o.value);
+  else if (SimParams::table().has(o.key))
+    SimParams::table().set(sim, o.key, o.value);
+  else if (GeneratorParams::table().has(o.key))
+    GeneratorParams::table().set(generator, o.key, o.value);
+  else
+    return false;
   return true;
 }
 
 std::vector<ParamInfo> Preset::describe() const {
   std::vector<ParamInfo> all;
-  for (auto&& part : {WorldDefaults::table().describe(world), DetectParams::table().describe(detect),
-                      SimParams::table().describe(sim), GeneratorParams::table().describe(generator)}) {
+  for (auto&& part :
+       {WorldDefaults::table().describe(world), DetectParams::table().describe(detect),
+        SimParams::table().describe(sim), GeneratorParams::table().describe(generator)}) {
     all.insert(all.end(), part.begin(), part.end());
   }
   return all;

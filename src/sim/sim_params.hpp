@@ -10,8 +10,8 @@ enum class CrashRule {
 };
 
 struct SimParams {
-  double tick_s = 0.1;   // integration step: turn-rate-limited arcs are flown, not jumped
-  double step_s = 1.0;   // decision step: detection and planning ("one cell per second")
+  double tick_s = 0.1;  // integration step: turn-rate-limited arcs are flown, not jumped
+  double step_s = 1.0;  // decision step: detection and planning ("one cell per second")
   double acceptance_radius_m = 10.0;
   // Three wingspans of the Easy Star (3 x 1.37 m): the thesis's "within thrice the wingspan".
   double crash_distance_m = 4.11;

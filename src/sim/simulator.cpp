@@ -16,10 +16,14 @@ namespace uavca {
 
 std::string_view to_string(UavPhase phase) {
   switch (phase) {
-    case UavPhase::kCruise: return "cruise";
-    case UavPhase::kAvoiding: return "avoiding";
-    case UavPhase::kCrashed: return "crashed";
-    case UavPhase::kDone: return "done";
+    case UavPhase::kCruise:
+      return "cruise";
+    case UavPhase::kAvoiding:
+      return "avoiding";
+    case UavPhase::kCrashed:
+      return "crashed";
+    case UavPhase::kDone:
+      return "done";
   }
   return "unknown";
 }
@@ -81,7 +85,8 @@ class Run {
   RunOutput run() {
     const int ticks_per_step = std::max(1, int(std::lround(sim_.step_s / sim_.tick_s)));
     const auto max_ticks = std::int64_t(std::ceil(sim_.max_time_s / sim_.tick_s - 1e-9));
-    const int replan_steps = std::max(1, int(std::ceil(detect_.replan_period_s / sim_.step_s - 1e-9)));
+    const int replan_steps =
+        std::max(1, int(std::ceil(detect_.replan_period_s / sim_.step_s - 1e-9)));
     std::int64_t tick = 0;
     record_samples(0.0);
     for (; tick < max_ticks && any_airborne(); ++tick) {
@@ -97,7 +102,8 @@ class Run {
 
  private:
   bool any_airborne() const {
-    return std::any_of(flights_.begin(), flights_.end(), [](const Flight& f) { return f.airborne; });
+    return std::any_of(flights_.begin(), flights_.end(),
+                       [](const Flight& f) { return f.airborne; });
   }
 
   // One decision step: crash check of the cell rule, conflict count, detection and planning,
@@ -245,8 +251,9 @@ class Run {
 
     for (auto& f : flights_) {
       if (!f.airborne) continue;
-      while (f.next_waypoint < f.mission->waypoints.size() &&
-             waypoint_reached(f.pose.position, f.leg_from, f.waypoint(), sim_.acceptance_radius_m)) {
+      while (
+          f.next_waypoint < f.mission->waypoints.size() &&
+          waypoint_reached(f.pose.position, f.leg_from, f.waypoint(), sim_.acceptance_radius_m)) {
         f.leg_from = f.waypoint();
         ++f.next_waypoint;
         ++f.outcome.waypoints_reached;
@@ -264,8 +271,8 @@ class Run {
   void add_crash(double time, std::size_t i, std::size_t j, double d) {
     const Flight& a = flights_[i];
     const Flight& b = flights_[j];
-    metrics_.crash_events.push_back({time, a.mission->id, b.mission->id,
-                                     (a.pose.position + b.pose.position) * 0.5, d});
+    metrics_.crash_events.push_back(
+        {time, a.mission->id, b.mission->id, (a.pose.position + b.pose.position) * 0.5, d});
   }
 
   void remove_crashed(std::vector<std::size_t>& hit, double time) {
@@ -289,8 +296,8 @@ class Run {
           (samples.back().phase == UavPhase::kCrashed || samples.back().phase == UavPhase::kDone)) {
         continue;
       }
-      const UavPhase phase = f.crashed    ? UavPhase::kCrashed
-                             : !f.airborne ? UavPhase::kDone
+      const UavPhase phase = f.crashed      ? UavPhase::kCrashed
+                             : !f.airborne  ? UavPhase::kDone
                              : f.avoiding() ? UavPhase::kAvoiding
                                             : UavPhase::kCruise;
       samples.push_back({time, f.pose.position, f.pose.heading_rad, phase});
@@ -309,15 +316,16 @@ class Run {
         if (o.straight_length_m > 0.0) {
           o.deviation_ratio = (o.distance_flown_m + f.short_of_last_m) / o.straight_length_m;
           ratio_sum += *o.deviation_ratio;
-          metrics_.deviation_ratio_max = std::max(metrics_.deviation_ratio_max.value_or(0.0),
-                                                  *o.deviation_ratio);
+          metrics_.deviation_ratio_max =
+              std::max(metrics_.deviation_ratio_max.value_or(0.0), *o.deviation_ratio);
         }
       }
       metrics_.uavs.push_back(o);
     }
     metrics_.crashes = int(metrics_.crash_events.size());
-    const int ratios = int(std::count_if(metrics_.uavs.begin(), metrics_.uavs.end(),
-                                         [](const UavOutcome& o) { return o.deviation_ratio.has_value(); }));
+    const int ratios =
+        int(std::count_if(metrics_.uavs.begin(), metrics_.uavs.end(),
+                          [](const UavOutcome& o) { return o.deviation_ratio.has_value(); }));
     if (ratios > 0) metrics_.deviation_ratio_mean = ratio_sum / ratios;
     if (metrics_.missions_completed > 0) {
       metrics_.time_to_complete_s_mean = time_sum / metrics_.missions_completed;

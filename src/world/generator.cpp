@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "core/angle.hpp"
 #include "core/rng.hpp"
@@ -33,7 +33,9 @@ namespace {
 
 // Points are kept to the millimetre, so that a scenario written to a file and read back is the
 // scenario that was generated, bit for bit.
-Vec2 to_mm(Vec2 p) { return {std::round(p.x * 1000.0) / 1000.0, std::round(p.y * 1000.0) / 1000.0}; }
+Vec2 to_mm(Vec2 p) {
+  return {std::round(p.x * 1000.0) / 1000.0, std::round(p.y * 1000.0) / 1000.0};
+}
 
 bool inside(Vec2 p, double lo, double hi) {
   return p.x >= lo && p.y >= lo && p.x <= hi && p.y <= hi;
@@ -78,7 +80,8 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
       uav.start = to_mm({rng.uniform(lo, hi), rng.uniform(lo, hi)});
       if (clear_of_others(uav.start)) break;
     }
-    starts[std::size_t(bucket_of(uav.start.x)) * std::size_t(buckets) + std::size_t(bucket_of(uav.start.y))]
+    starts[std::size_t(bucket_of(uav.start.x)) * std::size_t(buckets) +
+           std::size_t(bucket_of(uav.start.y))]
         .push_back(uav.start);
     Vec2 from = uav.start;
     for (int w = 0; w < params.waypoints_per_uav; ++w) {

@@ -1,9 +1,9 @@
 // Angles: headings clockwise from north, wrapping to the documented intervals.
 #include "core/angle.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/rng.hpp"
 
@@ -20,8 +20,8 @@ TEST(WrapPi, TableOfValues) {
       {0.0, 0.0},
       {0.1, 0.1},
       {-0.1, -0.1},
-      {kPi, kPi},             // the interval is (-pi, pi]: pi stays
-      {-kPi, kPi},            // and -pi maps to pi
+      {kPi, kPi},   // the interval is (-pi, pi]: pi stays
+      {-kPi, kPi},  // and -pi maps to pi
       {1.5 * kPi, -0.5 * kPi},
       {-1.5 * kPi, 0.5 * kPi},
       {2.0 * kPi + 0.1, 0.1},
@@ -76,11 +76,11 @@ TEST(HeadingUnit, NorthEastSouthWestClockwise) {
   };
   const double s = std::sqrt(0.5);
   const Case cases[] = {
-      {0.0, {0.0, 1.0}},                 // north
-      {0.25 * kPi, {s, s}},              // north-east
-      {0.5 * kPi, {1.0, 0.0}},           // east: clockwise from north
-      {kPi, {0.0, -1.0}},                // south
-      {1.5 * kPi, {-1.0, 0.0}},          // west
+      {0.0, {0.0, 1.0}},         // north
+      {0.25 * kPi, {s, s}},      // north-east
+      {0.5 * kPi, {1.0, 0.0}},   // east: clockwise from north
+      {kPi, {0.0, -1.0}},        // south
+      {1.5 * kPi, {-1.0, 0.0}},  // west
       {deg_to_rad(30.0), {0.5, std::sqrt(3.0) / 2.0}},
   };
   for (const auto& c : cases) {
@@ -97,7 +97,7 @@ TEST(HeadingOf, CardinalDirectionsAndZeroVector) {
   EXPECT_NEAR(heading_of({-1.0, 0.0}), 1.5 * kPi, kEps);
   EXPECT_NEAR(heading_of({1.0, 1.0}), 0.25 * kPi, kEps);
   EXPECT_NEAR(heading_of({-1.0, 1.0}), 1.75 * kPi, kEps);  // north-west, in [0, 2 pi)
-  EXPECT_EQ(heading_of({0.0, 0.0}), 0.0);                   // documented: north
+  EXPECT_EQ(heading_of({0.0, 0.0}), 0.0);                  // documented: north
 }
 
 TEST(HeadingOf, InvertsHeadingUnit) {

@@ -2,9 +2,9 @@
 // of range, non-numbers, non-integers and unknown choices are InputErrors naming the key).
 #include "core/params.hpp"
 
-#include <string>
-
 #include <gtest/gtest.h>
+
+#include <string>
 
 #include "core/error.hpp"
 

@@ -2,12 +2,12 @@
 // pinned against an independent implementation of splitmix64 + xoshiro256**).
 #include "core/rng.hpp"
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <cstdint>
 #include <set>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 namespace uavca {
 namespace {

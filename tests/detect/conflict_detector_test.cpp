@@ -2,11 +2,11 @@
 // 35 s avoidance hold.
 #include "detect/conflict_detector.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/rng.hpp"
 
@@ -34,11 +34,11 @@ TEST(PredictsConflict, DefaultsAreTheThesis) {
 TEST(PredictsConflict, LookaheadAndDistanceBoundaries) {
   const DetectParams p;
   EXPECT_TRUE(predicts_conflict(cpa_of(0.0, 0.0, 100.0), p));
-  EXPECT_TRUE(predicts_conflict(cpa_of(35.0, 0.0, 350.0), p));      // tau at the lookahead
-  EXPECT_FALSE(predicts_conflict(cpa_of(35.001, 0.0, 350.0), p));   // just beyond it
-  EXPECT_FALSE(predicts_conflict(cpa_of(-0.001, 0.0, 100.0), p));   // already passed
+  EXPECT_TRUE(predicts_conflict(cpa_of(35.0, 0.0, 350.0), p));     // tau at the lookahead
+  EXPECT_FALSE(predicts_conflict(cpa_of(35.001, 0.0, 350.0), p));  // just beyond it
+  EXPECT_FALSE(predicts_conflict(cpa_of(-0.001, 0.0, 100.0), p));  // already passed
   EXPECT_TRUE(predicts_conflict(cpa_of(10.0, 29.999, 100.0), p));
-  EXPECT_FALSE(predicts_conflict(cpa_of(10.0, 30.0, 100.0), p));    // the distance is strict
+  EXPECT_FALSE(predicts_conflict(cpa_of(10.0, 30.0, 100.0), p));  // the distance is strict
   // Already inside 30 m: a conflict whatever tau says.
   EXPECT_TRUE(predicts_conflict(cpa_of(-5.0, 0.0, 29.0), p));
   EXPECT_TRUE(predicts_conflict(cpa_of(100.0, 25.0, 29.0), p));
@@ -136,7 +136,10 @@ TEST(PredictPairs, AgreesWithBruteForceSamplingOverSeeds) {
                            (fine.argmin_s >= 0.0 && fine.argmin_s <= p.lookahead_s &&
                             fine.min_m < p.conflict_distance_m);
         EXPECT_EQ(pp.conflict, brute);
-        if (brute) ++conflicts; else ++clear;
+        if (brute)
+          ++conflicts;
+        else
+          ++clear;
         if (fine.argmin_s < 0.0) ++diverging;
       }
     }
@@ -181,9 +184,9 @@ TEST(AvoidanceHold, HoldsThirtyFiveSecondsThenWhileAnyoneInAlertThenOff) {
   for (int t = 2; t <= 35; ++t) {
     EXPECT_TRUE(h.update(double(t), false, false, p)) << "t " << t;
   }
-  EXPECT_TRUE(h.update(36.0, false, true, p));   // hold over, but an intruder in the alert range
+  EXPECT_TRUE(h.update(36.0, false, true, p));  // hold over, but an intruder in the alert range
   EXPECT_TRUE(h.update(37.0, false, true, p));
-  EXPECT_FALSE(h.update(38.0, false, false, p)); // nobody left: off
+  EXPECT_FALSE(h.update(38.0, false, false, p));  // nobody left: off
   EXPECT_FALSE(h.active());
   EXPECT_FALSE(h.update(39.0, false, true, p));  // and stays off without a threat
 }
@@ -200,8 +203,8 @@ TEST(AvoidanceHold, AFreshThreatAfterTheHoldReArmsIt) {
   const DetectParams p;
   AvoidanceHold h;
   EXPECT_TRUE(h.update(0.0, true, true, p));
-  EXPECT_TRUE(h.update(10.0, true, true, p));   // a threat inside the hold does not extend it
-  EXPECT_TRUE(h.update(35.0, true, true, p));   // after the hold: re-armed until 70
+  EXPECT_TRUE(h.update(10.0, true, true, p));  // a threat inside the hold does not extend it
+  EXPECT_TRUE(h.update(35.0, true, true, p));  // after the hold: re-armed until 70
   EXPECT_TRUE(h.update(69.0, false, false, p));
   EXPECT_FALSE(h.update(70.0, false, false, p));
   // Off, then a new threat starts a new hold.

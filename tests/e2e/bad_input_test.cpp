@@ -13,7 +13,8 @@ struct BadScenario {
 
 // A valid first UAV "alpha" and a second UAV "bravo" written by each case.
 std::string bravo(const std::string& uav, const std::string& top = "") {
-  return "{" + top + R"("uavs":[{"id":"alpha","start":[10,10],"waypoints":[[20,20]]},)" + uav + "]}";
+  return "{" + top + R"("uavs":[{"id":"alpha","start":[10,10],"waypoints":[[20,20]]},)" + uav +
+         "]}";
 }
 const std::string kOk = R"("start":[100,100],"waypoints":[[200,200]])";
 
@@ -42,21 +43,47 @@ TEST_P(BadScenarioFile, ExitsTwoNamingTheFieldAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Spec8, BadScenarioFile,
     testing::Values(
-        BadScenario{"unknown_top_level_key", bravo(R"({"id":"bravo",)" + kOk + "}", R"("extra":1,)"), {"extra"}},
-        BadScenario{"unknown_key_in_field", bravo(R"({"id":"bravo",)" + kOk + "}", R"("field":{"size":500},)"), {"field.size"}},
-        BadScenario{"unknown_key_in_uav", bravo(R"({"id":"bravo","colour":"red",)" + kOk + "}"), {"colour", "bravo"}},
-        BadScenario{"string_for_a_number", bravo(R"({"id":"bravo","speed_mps":"5",)" + kOk + "}"), {"speed_mps", "bravo"}},
+        BadScenario{"unknown_top_level_key",
+                    bravo(R"({"id":"bravo",)" + kOk + "}", R"("extra":1,)"),
+                    {"extra"}},
+        BadScenario{"unknown_key_in_field",
+                    bravo(R"({"id":"bravo",)" + kOk + "}", R"("field":{"size":500},)"),
+                    {"field.size"}},
+        BadScenario{"unknown_key_in_uav",
+                    bravo(R"({"id":"bravo","colour":"red",)" + kOk + "}"),
+                    {"colour", "bravo"}},
+        BadScenario{"string_for_a_number",
+                    bravo(R"({"id":"bravo","speed_mps":"5",)" + kOk + "}"),
+                    {"speed_mps", "bravo"}},
         BadScenario{"number_for_id", bravo(R"({"id":2,)" + kOk + "}"), {"uavs[1]", "id"}},
-        BadScenario{"nan", bravo(R"({"id":"bravo","start":[NaN,100],"waypoints":[[200,200]]})"), {"JSON"}},
-        BadScenario{"infinite", bravo(R"({"id":"bravo","start":[1e999,100],"waypoints":[[200,200]]})"), {"start", "bravo"}},
-        BadScenario{"start_outside", bravo(R"({"id":"bravo","start":[100,501],"waypoints":[[200,200]]})"), {"start", "bravo"}},
-        BadScenario{"waypoint_outside", bravo(R"({"id":"bravo","start":[100,100],"waypoints":[[200,200],[-1,3]]})"), {"waypoints[1]", "bravo"}},
-        BadScenario{"speed_zero", bravo(R"({"id":"bravo","speed_mps":0,)" + kOk + "}"), {"speed_mps", "bravo"}},
-        BadScenario{"speed_negative", bravo(R"({"id":"bravo","speed_mps":-1,)" + kOk + "}"), {"speed_mps", "bravo"}},
-        BadScenario{"turn_rate_zero", bravo(R"({"id":"bravo","max_turn_rate_dps":0,)" + kOk + "}"), {"max_turn_rate_dps", "bravo"}},
-        BadScenario{"turn_rate_negative", bravo(R"({"id":"bravo",)" + kOk + "}", R"("uav":{"max_turn_rate_dps":-3},)"), {"uav.max_turn_rate_dps"}},
-        BadScenario{"duplicate_ids", bravo(R"({"id":"alpha",)" + kOk + "}"), {"duplicate", "alpha"}},
-        BadScenario{"empty_waypoints", bravo(R"({"id":"bravo","start":[100,100],"waypoints":[]})"), {"waypoints", "bravo"}},
+        BadScenario{
+            "nan", bravo(R"({"id":"bravo","start":[NaN,100],"waypoints":[[200,200]]})"), {"JSON"}},
+        BadScenario{"infinite",
+                    bravo(R"({"id":"bravo","start":[1e999,100],"waypoints":[[200,200]]})"),
+                    {"start", "bravo"}},
+        BadScenario{"start_outside",
+                    bravo(R"({"id":"bravo","start":[100,501],"waypoints":[[200,200]]})"),
+                    {"start", "bravo"}},
+        BadScenario{"waypoint_outside",
+                    bravo(R"({"id":"bravo","start":[100,100],"waypoints":[[200,200],[-1,3]]})"),
+                    {"waypoints[1]", "bravo"}},
+        BadScenario{"speed_zero",
+                    bravo(R"({"id":"bravo","speed_mps":0,)" + kOk + "}"),
+                    {"speed_mps", "bravo"}},
+        BadScenario{"speed_negative",
+                    bravo(R"({"id":"bravo","speed_mps":-1,)" + kOk + "}"),
+                    {"speed_mps", "bravo"}},
+        BadScenario{"turn_rate_zero",
+                    bravo(R"({"id":"bravo","max_turn_rate_dps":0,)" + kOk + "}"),
+                    {"max_turn_rate_dps", "bravo"}},
+        BadScenario{"turn_rate_negative",
+                    bravo(R"({"id":"bravo",)" + kOk + "}", R"("uav":{"max_turn_rate_dps":-3},)"),
+                    {"uav.max_turn_rate_dps"}},
+        BadScenario{
+            "duplicate_ids", bravo(R"({"id":"alpha",)" + kOk + "}"), {"duplicate", "alpha"}},
+        BadScenario{"empty_waypoints",
+                    bravo(R"({"id":"bravo","start":[100,100],"waypoints":[]})"),
+                    {"waypoints", "bravo"}},
         BadScenario{"missing_uavs", R"({"field":{"size_m":500}})", {"uavs"}},
         BadScenario{"empty_uavs", R"({"uavs":[]})", {"uavs"}},
         BadScenario{"not_json", "this is not json", {"JSON"}}),
@@ -109,12 +136,12 @@ TEST_F(BadUsage, MissingFilesAndFolders) {
 }
 
 TEST_F(BadUsage, CommandLineShape) {
-  expect_usage_error("");                    // no subcommand
-  expect_usage_error("fly");                 // unknown subcommand
-  expect_usage_error("simulate");            // no file
-  expect_usage_error("planners --bogus");    // unknown flag
-  expect_usage_error("detect --json");       // no file
-  expect_usage_error("generate --uavs 4");   // no -o
+  expect_usage_error("");                   // no subcommand
+  expect_usage_error("fly");                // unknown subcommand
+  expect_usage_error("simulate");           // no file
+  expect_usage_error("planners --bogus");   // unknown flag
+  expect_usage_error("detect --json");      // no file
+  expect_usage_error("generate --uavs 4");  // no -o
 }
 
 TEST_F(BadUsage, GenerateArgumentsExitTwoAndWriteNothing) {

@@ -1,6 +1,7 @@
 #pragma once
 // Drives the real `uavca` binary (its path is compiled in as UAVCA_BINARY): each test gets a
 // fresh temporary folder for its scenario files and outputs.
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,12 +9,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 namespace uavca::e2e {
 
@@ -29,8 +28,10 @@ struct CliResult {
 inline std::string quoted(const std::string& s) {
   std::string q = "'";
   for (const char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
   }
   return q + "'";
 }
@@ -46,9 +47,8 @@ class CliTest : public testing::Test {
  protected:
   void SetUp() override {
     const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("uavca_e2e_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" +
-            info->name());
+    dir_ = fs::temp_directory_path() / ("uavca_e2e_" + std::to_string(::getpid()) + "_" +
+                                        info->test_suite_name() + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "io");
   }

@@ -10,8 +10,10 @@ class Cli : public CliTest {};
 // The metrics without the timings (plan_time_ms_*), which may differ from run to run.
 nlohmann::json without_timings(nlohmann::json m) {
   for (auto it = m.begin(); it != m.end();) {
-    if (it.key().rfind("plan_time_ms_", 0) == 0) it = m.erase(it);
-    else ++it;
+    if (it.key().rfind("plan_time_ms_", 0) == 0)
+      it = m.erase(it);
+    else
+      ++it;
   }
   return m;
 }
@@ -127,13 +129,15 @@ TEST_F(Cli, SimulateTwiceGivesIdenticalOutputButTheTimings) {
 TEST_F(Cli, SetChangesAParameter) {
   const std::string f = write("miss.json", kMiss20);
   // With a 25 m crash distance the 20 m miss is a crash.
-  const auto m = run_json("simulate " + quoted(f) + " --planner none --json --set crash_distance_m=25");
+  const auto m =
+      run_json("simulate " + quoted(f) + " --planner none --json --set crash_distance_m=25");
   EXPECT_GE(m["crashes"].get<int>(), 1);
   const auto c = run_json("simulate " + quoted(f) + " --planner none --json --set crash_rule=cell");
   EXPECT_EQ(c["crash_rule"], "cell");
   // A planner's own parameter is accepted for that planner.
-  const auto a = run_json("simulate " + quoted(f) +
-                          " --planner astar-conservative --json --set alpha=4 --set node_budget=100");
+  const auto a =
+      run_json("simulate " + quoted(f) +
+               " --planner astar-conservative --json --set alpha=4 --set node_budget=100");
   EXPECT_EQ(a["planner"], "astar-conservative");
 }
 

@@ -77,13 +77,14 @@ TEST_F(Encounters, DetectOnTheMissAndAClearPair) {
   ASSERT_EQ(d["conflicts"].size(), 1u);
   EXPECT_NEAR(d["conflicts"][0]["miss_distance_m"].get<double>(), 20.0, 1e-6);
   // Parallel 100 m apart: no conflict listed.
-  const std::string clear = write(
-      "clear.json", R"({"uavs":[{"id":"a","start":[100,100],"waypoints":[[400,100]]},)"
-                    R"({"id":"b","start":[100,200],"waypoints":[[400,200]]}]})");
+  const std::string clear =
+      write("clear.json", R"({"uavs":[{"id":"a","start":[100,100],"waypoints":[[400,100]]},)"
+                          R"({"id":"b","start":[100,200],"waypoints":[[400,200]]}]})");
   EXPECT_TRUE(run_json("detect " + quoted(clear) + " --json")["conflicts"].empty());
   // The lookahead is a parameter: at 20 s the head-on (tau 30 s) is not yet a conflict.
   const std::string head_on = write("head_on.json", kHeadOn);
-  EXPECT_TRUE(run_json("detect " + quoted(head_on) + " --json --set lookahead_s=20")["conflicts"].empty());
+  EXPECT_TRUE(
+      run_json("detect " + quoted(head_on) + " --json --set lookahead_s=20")["conflicts"].empty());
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
 // A run's metrics as JSON, with every key SPEC 8 names.
 #include "io/result_json.hpp"
 
-#include <limits>
-
 #include <gtest/gtest.h>
+
+#include <limits>
 
 namespace uavca {
 namespace {

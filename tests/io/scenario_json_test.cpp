@@ -2,12 +2,12 @@
 // names the field and the UAV.
 #include "io/scenario_json.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
@@ -63,7 +63,8 @@ TEST(ParseScenario, AcceptsTheSpecExample) {
 }
 
 TEST(ParseScenario, DefaultsFillLeftOutFields) {
-  const Scenario s = parse(R"({"uavs": [{"id": "a", "start": [100, 250], "waypoints": [[400, 250]]}]})");
+  const Scenario s =
+      parse(R"({"uavs": [{"id": "a", "start": [100, 250], "waypoints": [[400, 250]]}]})");
   EXPECT_EQ(s.field.size_m, 500.0);
   EXPECT_EQ(s.field.cell_m, 5.0);
   EXPECT_EQ(s.uavs[0].spec.speed_mps, 5.0);
@@ -76,7 +77,8 @@ TEST(ParseScenario, DefaultsFillLeftOutFields) {
   d.cell_m = 10.0;
   d.speed_mps = 7.0;
   d.max_turn_rate_dps = 30.0;
-  const Scenario t = parse(R"({"uavs": [{"id": "a", "start": [900, 900], "waypoints": [[950, 950]]}]})", d);
+  const Scenario t =
+      parse(R"({"uavs": [{"id": "a", "start": [900, 900], "waypoints": [[950, 950]]}]})", d);
   EXPECT_EQ(t.field.size_m, 1000.0);
   EXPECT_EQ(t.field.cell_m, 10.0);
   EXPECT_EQ(t.uavs[0].spec.speed_mps, 7.0);
@@ -123,7 +125,8 @@ TEST_P(ParseScenarioRejects, WithAMessageNamingTheFieldAndTheUav) {
   const BadInput& b = GetParam();
   const std::string msg = error_of(b.text);
   EXPECT_NE(msg.find("test.json"), std::string::npos) << msg;  // the source
-  for (const auto& s : b.must_name) EXPECT_NE(msg.find(s), std::string::npos) << "'" << s << "' in: " << msg;
+  for (const auto& s : b.must_name)
+    EXPECT_NE(msg.find(s), std::string::npos) << "'" << s << "' in: " << msg;
 }
 
 const std::string kGood = R"("start": [100, 100], "waypoints": [[200, 200]])";
@@ -131,64 +134,100 @@ const std::string kGood = R"("start": [100, 100], "waypoints": [[200, 200]])";
 INSTANTIATE_TEST_SUITE_P(
     Spec8, ParseScenarioRejects,
     testing::Values(
-        BadInput{"unknown_top_level_key", with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("colour": 1, )"),
+        BadInput{"unknown_top_level_key",
+                 with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("colour": 1, )"),
                  {"colour", "unknown"}},
-        BadInput{"unknown_key_in_field", with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("field": {"size_m": 500, "sise": 1}, )"),
+        BadInput{"unknown_key_in_field",
+                 with_bravo(R"({"id": "bravo", )" + kGood + "}",
+                            R"("field": {"size_m": 500, "sise": 1}, )"),
                  {"field.sise"}},
-        BadInput{"unknown_key_in_uav_defaults", with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("uav": {"speed": 5}, )"),
+        BadInput{"unknown_key_in_uav_defaults",
+                 with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("uav": {"speed": 5}, )"),
                  {"uav.speed"}},
-        BadInput{"unknown_key_in_a_uav", with_bravo(R"({"id": "bravo", "speeed_mps": 5, )" + kGood + "}"),
+        BadInput{"unknown_key_in_a_uav",
+                 with_bravo(R"({"id": "bravo", "speeed_mps": 5, )" + kGood + "}"),
                  {"speeed_mps", "bravo"}},
-        BadInput{"string_for_a_number", with_bravo(R"({"id": "bravo", "start": ["100", 100], "waypoints": [[200, 200]]})"),
+        BadInput{"string_for_a_number",
+                 with_bravo(R"({"id": "bravo", "start": ["100", 100], "waypoints": [[200, 200]]})"),
                  {"start", "bravo", "number"}},
-        BadInput{"string_for_speed", with_bravo(R"({"id": "bravo", "speed_mps": "fast", )" + kGood + "}"),
+        BadInput{"string_for_speed",
+                 with_bravo(R"({"id": "bravo", "speed_mps": "fast", )" + kGood + "}"),
                  {"speed_mps", "bravo"}},
-        BadInput{"boolean_for_heading", with_bravo(R"({"id": "bravo", "heading_deg": true, )" + kGood + "}"),
+        BadInput{"boolean_for_heading",
+                 with_bravo(R"({"id": "bravo", "heading_deg": true, )" + kGood + "}"),
                  {"heading_deg", "bravo"}},
-        BadInput{"null_for_a_coordinate", with_bravo(R"({"id": "bravo", "start": [100, null], "waypoints": [[200, 200]]})"),
+        BadInput{"null_for_a_coordinate",
+                 with_bravo(R"({"id": "bravo", "start": [100, null], "waypoints": [[200, 200]]})"),
                  {"start", "bravo"}},
-        BadInput{"string_for_field_size", with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("field": {"size_m": "500"}, )"),
+        BadInput{"string_for_field_size",
+                 with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("field": {"size_m": "500"}, )"),
                  {"field.size_m"}},
-        BadInput{"number_for_id", with_bravo(R"({"id": 7, )" + kGood + "}"), {"uavs[1]", "id", "string"}},
+        BadInput{"number_for_id",
+                 with_bravo(R"({"id": 7, )" + kGood + "}"),
+                 {"uavs[1]", "id", "string"}},
         BadInput{"missing_id", with_bravo("{" + kGood + "}"), {"uavs[1]", "id", "missing"}},
         BadInput{"empty_id", with_bravo(R"({"id": "", )" + kGood + "}"), {"uavs[1]", "id"}},
-        BadInput{"nan_is_not_json", with_bravo(R"({"id": "bravo", "start": [NaN, 100], "waypoints": [[200, 200]]})"),
+        BadInput{"nan_is_not_json",
+                 with_bravo(R"({"id": "bravo", "start": [NaN, 100], "waypoints": [[200, 200]]})"),
                  {"JSON"}},
         // 1e999 is valid JSON syntax but overflows a double: an infinite number.
-        BadInput{"infinite_number", with_bravo(R"({"id": "bravo", "start": [1e999, 100], "waypoints": [[200, 200]]})"),
+        BadInput{"infinite_number",
+                 with_bravo(R"({"id": "bravo", "start": [1e999, 100], "waypoints": [[200, 200]]})"),
                  {"start", "bravo", "finite"}},
-        BadInput{"negative_infinite_speed", with_bravo(R"({"id": "bravo", "speed_mps": -1e999, )" + kGood + "}"),
+        BadInput{"negative_infinite_speed",
+                 with_bravo(R"({"id": "bravo", "speed_mps": -1e999, )" + kGood + "}"),
                  {"speed_mps", "bravo", "finite"}},
-        BadInput{"start_outside_the_field", with_bravo(R"({"id": "bravo", "start": [600, 100], "waypoints": [[200, 200]]})"),
+        BadInput{"start_outside_the_field",
+                 with_bravo(R"({"id": "bravo", "start": [600, 100], "waypoints": [[200, 200]]})"),
                  {"start", "bravo", "outside"}},
-        BadInput{"start_negative", with_bravo(R"({"id": "bravo", "start": [-0.5, 100], "waypoints": [[200, 200]]})"),
+        BadInput{"start_negative",
+                 with_bravo(R"({"id": "bravo", "start": [-0.5, 100], "waypoints": [[200, 200]]})"),
                  {"start", "bravo", "outside"}},
-        BadInput{"start_not_a_pair", with_bravo(R"({"id": "bravo", "start": [1, 2, 3], "waypoints": [[200, 200]]})"),
+        BadInput{"start_not_a_pair",
+                 with_bravo(R"({"id": "bravo", "start": [1, 2, 3], "waypoints": [[200, 200]]})"),
                  {"start", "bravo"}},
-        BadInput{"missing_start", with_bravo(R"({"id": "bravo", "waypoints": [[200, 200]]})"),
+        BadInput{"missing_start",
+                 with_bravo(R"({"id": "bravo", "waypoints": [[200, 200]]})"),
                  {"start", "bravo", "missing"}},
-        BadInput{"waypoint_outside", with_bravo(R"({"id": "bravo", "start": [100, 100], "waypoints": [[200, 200], [200, 501]]})"),
-                 {"waypoints[1]", "bravo", "outside"}},
-        BadInput{"waypoint_outside_a_given_field", with_bravo(R"({"id": "bravo", "start": [100, 100], "waypoints": [[250, 200]]})", R"("field": {"size_m": 240}, )"),
+        BadInput{
+            "waypoint_outside",
+            with_bravo(
+                R"({"id": "bravo", "start": [100, 100], "waypoints": [[200, 200], [200, 501]]})"),
+            {"waypoints[1]", "bravo", "outside"}},
+        BadInput{"waypoint_outside_a_given_field",
+                 with_bravo(R"({"id": "bravo", "start": [100, 100], "waypoints": [[250, 200]]})",
+                            R"("field": {"size_m": 240}, )"),
                  {"waypoints[0]", "bravo", "outside"}},
-        BadInput{"speed_zero", with_bravo(R"({"id": "bravo", "speed_mps": 0, )" + kGood + "}"),
+        BadInput{"speed_zero",
+                 with_bravo(R"({"id": "bravo", "speed_mps": 0, )" + kGood + "}"),
                  {"speed_mps", "bravo", "positive"}},
-        BadInput{"speed_negative", with_bravo(R"({"id": "bravo", "speed_mps": -5, )" + kGood + "}"),
+        BadInput{"speed_negative",
+                 with_bravo(R"({"id": "bravo", "speed_mps": -5, )" + kGood + "}"),
                  {"speed_mps", "bravo", "positive"}},
-        BadInput{"common_speed_zero", with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("uav": {"speed_mps": 0}, )"),
+        BadInput{"common_speed_zero",
+                 with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("uav": {"speed_mps": 0}, )"),
                  {"uav.speed_mps", "positive"}},
-        BadInput{"turn_rate_zero", with_bravo(R"({"id": "bravo", "max_turn_rate_dps": 0, )" + kGood + "}"),
+        BadInput{"turn_rate_zero",
+                 with_bravo(R"({"id": "bravo", "max_turn_rate_dps": 0, )" + kGood + "}"),
                  {"max_turn_rate_dps", "bravo", "positive"}},
-        BadInput{"common_turn_rate_negative", with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("uav": {"max_turn_rate_dps": -22}, )"),
+        BadInput{"common_turn_rate_negative",
+                 with_bravo(R"({"id": "bravo", )" + kGood + "}",
+                            R"("uav": {"max_turn_rate_dps": -22}, )"),
                  {"uav.max_turn_rate_dps"}},
-        BadInput{"field_size_zero", with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("field": {"size_m": 0}, )"),
+        BadInput{"field_size_zero",
+                 with_bravo(R"({"id": "bravo", )" + kGood + "}", R"("field": {"size_m": 0}, )"),
                  {"field.size_m"}},
-        BadInput{"duplicate_ids", with_bravo(R"({"id": "alpha", )" + kGood + "}"), {"duplicate", "alpha"}},
-        BadInput{"empty_waypoint_list", with_bravo(R"({"id": "bravo", "start": [100, 100], "waypoints": []})"),
+        BadInput{"duplicate_ids",
+                 with_bravo(R"({"id": "alpha", )" + kGood + "}"),
+                 {"duplicate", "alpha"}},
+        BadInput{"empty_waypoint_list",
+                 with_bravo(R"({"id": "bravo", "start": [100, 100], "waypoints": []})"),
                  {"waypoints", "bravo", "empty"}},
-        BadInput{"missing_waypoints", with_bravo(R"({"id": "bravo", "start": [100, 100]})"),
+        BadInput{"missing_waypoints",
+                 with_bravo(R"({"id": "bravo", "start": [100, 100]})"),
                  {"waypoints", "bravo", "missing"}},
-        BadInput{"waypoints_not_a_list", with_bravo(R"({"id": "bravo", "start": [100, 100], "waypoints": 3})"),
+        BadInput{"waypoints_not_a_list",
+                 with_bravo(R"({"id": "bravo", "start": [100, 100], "waypoints": 3})"),
                  {"waypoints", "bravo"}},
         BadInput{"missing_uavs", R"({"field": {"size_m": 500}})", {"uavs", "missing"}},
         BadInput{"empty_uavs", R"({"uavs": []})", {"uavs", "empty"}},
@@ -197,7 +236,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"truncated_json", R"({"uavs": [)", {"JSON"}},
         BadInput{"empty_text", "", {"JSON"}}),
     [](const testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
-
 
 TEST(ScenarioToJson, GeneratedScenarioRoundTripsExactly) {
   const GeneratorParams params;

@@ -2,6 +2,7 @@
 #include "io/trace_json.hpp"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "core/angle.hpp"

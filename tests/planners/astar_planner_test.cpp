@@ -2,12 +2,12 @@
 // and reports budget exhaustion and no path as statuses.
 #include "planners/astar/astar_planner.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/angle.hpp"
 #include "world/field.hpp"
@@ -225,8 +225,10 @@ TEST_P(AstarBothHeuristics, CornerFacingOutHasNoPath) {
 }
 
 TEST_P(AstarBothHeuristics, SameRequestSamePlan) {
-  const Encounter s{{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5},
-                {{{202.5, 252.5}, {-5.0, 0.0}}, {{252.5, 102.5}, {0.0, 5.0}}}};
+  const Encounter s{{102.5, 252.5},
+                    0.5 * kPi,
+                    {302.5, 252.5},
+                    {{{202.5, 252.5}, {-5.0, 0.0}}, {{252.5, 102.5}, {0.0, 5.0}}}};
   AstarPlanner a(GetParam(), AstarParams{}), b(GetParam(), AstarParams{});
   const PlanResult pa = a.plan(request_of(s));
   const PlanResult pb = b.plan(request_of(s));

@@ -2,9 +2,9 @@
 // 3.2.1, and Eq. 3.5 as SPEC 4 corrects it, each against arithmetic done by hand.
 #include "planners/astar/heuristics.hpp"
 
-#include <vector>
-
 #include <gtest/gtest.h>
+
+#include <vector>
 
 namespace uavca {
 namespace {
@@ -92,7 +92,7 @@ TEST(ConservativeHeuristic, NoIntruderIsManhattan) {
 }
 
 TEST(ConservativeHeuristic, OneIntruderByHand) {
-  const AstarParams p;  // alpha 5, beta 1, lambda 50
+  const AstarParams p;                    // alpha 5, beta 1, lambda 50
   const Cell node{10, 10}, goal{30, 25};  // M = 35
   const std::vector<IntruderAtStep> one{IntruderAtStep{{20, 10}, {-5, 0}}};  // d = 10
   // gain 2 (approach): 5 * 2 * 35 + 1 * 2 * (50 - 10) = 350 + 80.
@@ -143,7 +143,7 @@ TEST(ConservativeHeuristic, RulesOfTheAirARightTurnCostsLessThanALeftInAHeadOn) 
   // keeps the intruder on the left; turning left (NE) puts it on the right: dearer.
   const AstarParams p;
   const std::vector<IntruderAtStep> one{IntruderAtStep{{20, 10}, {-5, 0}}};
-  const double right = conservative_heuristic({11, 9}, 3, {30, 10}, one, p);  // moved SE
+  const double right = conservative_heuristic({11, 9}, 3, {30, 10}, one, p);    // moved SE
   const double left = conservative_heuristic({11, 11}, kNE, {30, 10}, one, p);  // moved NE
   EXPECT_LT(right, left);
 }

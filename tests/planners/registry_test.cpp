@@ -1,11 +1,11 @@
 // The planner registry: names, parameters with defaults and ranges, checked configuration.
 #include "planners/registry.hpp"
 
+#include <gtest/gtest.h>
+
 #include <set>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/angle.hpp"
 #include "core/error.hpp"

@@ -1,9 +1,9 @@
 // Crashes between samples: the least distance of two linear motions over one tick.
 #include "sim/crash_check.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace uavca {
 namespace {

@@ -1,9 +1,9 @@
 // Nearest-rank percentiles, as simulate reports the planning time p50 and p99.
 #include "sim/metrics.hpp"
 
-#include <vector>
-
 #include <gtest/gtest.h>
+
+#include <vector>
 
 namespace uavca {
 namespace {

@@ -1,10 +1,10 @@
 // Presets: `thesis` is the defaults; every parameter can be changed by name, checked.
 #include "sim/preset.hpp"
 
+#include <gtest/gtest.h>
+
 #include <set>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/error.hpp"
 
@@ -49,9 +49,13 @@ TEST(Preset, ApplyRoutesEachKeyToItsStruct) {
 
 TEST(Preset, ApplyRejectsBadValuesNamingTheKey) {
   Preset p;
-  for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
-           {"lookahead_s", "-1"}, {"tick_s", "0"}, {"crash_rule", "sphere"},
-           {"speed_mps", "0"}, {"max_turn_rate_dps", "nan"}, {"waypoints_per_uav", "1.5"}}) {
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"lookahead_s", "-1"},
+                                                        {"tick_s", "0"},
+                                                        {"crash_rule", "sphere"},
+                                                        {"speed_mps", "0"},
+                                                        {"max_turn_rate_dps", "nan"},
+                                                        {"waypoints_per_uav", "1.5"}}) {
     try {
       (void)p.apply({key, value});
       ADD_FAILURE() << key << "=" << value << " accepted";
@@ -72,9 +76,8 @@ TEST(Preset, DescribeListsEveryParameterOnce) {
   }
   for (const char* n : {"field_size_m", "cell_m", "speed_mps", "max_turn_rate_dps", "lookahead_s",
                         "conflict_distance_m", "alert_range_m", "hold_s", "replan_period_s",
-                        "tick_s", "step_s", "acceptance_radius_m", "crash_distance_m",
-                        "crash_rule", "max_time_s", "leg_m", "waypoints_per_uav",
-                        "min_start_separation_m"}) {
+                        "tick_s", "step_s", "acceptance_radius_m", "crash_distance_m", "crash_rule",
+                        "max_time_s", "leg_m", "waypoints_per_uav", "min_start_separation_m"}) {
     EXPECT_TRUE(names.count(n)) << n;
   }
 }

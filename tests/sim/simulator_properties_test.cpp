@@ -1,11 +1,11 @@
 // Properties of whole simulations over fixed lists of generated scenarios: kinematics
 // invariants on every tick, missions always ending, determinism, and an independent check of
 // the crash and conflict counts from the flown trace.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "sim/trace_checks.hpp"
 

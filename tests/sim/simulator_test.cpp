@@ -1,10 +1,10 @@
 // The simulation loop on hand-built encounters whose outcome can be worked out by hand.
 #include "sim/simulator.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <limits>
-
-#include <gtest/gtest.h>
 
 #include "sim/test_support.hpp"
 
@@ -32,8 +32,9 @@ TEST(Simulate, CrashBetweenSamplesIsACrash) {
   // they passed through each other.
   // A 2 km field, the pair in its middle: the field guard (one 130 m turn radius at 50 m/s)
   // stays out of it.
-  const Scenario s = scenario({uav("a", {900, 1000}, {{1400, 1000}}, 50.0),
-                               uav("b", {1205, 1000}, {{600, 1000}}, 50.0)}, 2000.0);
+  const Scenario s = scenario(
+      {uav("a", {900, 1000}, {{1400, 1000}}, 50.0), uav("b", {1205, 1000}, {{600, 1000}}, 50.0)},
+      2000.0);
   const RunOutput out = run(s, "none", Preset{}, true);
   ASSERT_TRUE(out.trace.has_value());
   EXPECT_GT(min_sample_distance(*out.trace, 0, 1), 4.11);
@@ -53,13 +54,15 @@ TEST(Simulate, CrashBetweenSamplesIsACrash) {
 TEST(Simulate, SampleOnlyCheckWouldMissIt) {
   // 305.5 m apart: 5.5 m, then 4.5 m the other way at the samples; still a crash. A pair
   // that really misses by more than the crash distance is not.
-  const Scenario through = scenario({uav("a", {900, 1000}, {{1400, 1000}}, 50.0),
-                                     uav("b", {1205.5, 1000}, {{600, 1000}}, 50.0)}, 2000.0);
+  const Scenario through = scenario(
+      {uav("a", {900, 1000}, {{1400, 1000}}, 50.0), uav("b", {1205.5, 1000}, {{600, 1000}}, 50.0)},
+      2000.0);
   const RunOutput out = run(through, "none", Preset{}, true);
   EXPECT_GT(min_sample_distance(*out.trace, 0, 1), 4.11);
   EXPECT_EQ(out.metrics.crashes, 1);
   const Scenario offset = scenario({uav("a", {900, 1000}, {{1400, 1000}}, 50.0),
-                                    uav("b", {1205, 1004.5}, {{600, 1004.5}}, 50.0)}, 2000.0);
+                                    uav("b", {1205, 1004.5}, {{600, 1004.5}}, 50.0)},
+                                   2000.0);
   const RunOutput miss = run(offset, "none");
   EXPECT_EQ(miss.metrics.crashes, 0);
   EXPECT_NEAR(miss.metrics.min_separation_m, 4.5, 1e-6);
@@ -68,8 +71,8 @@ TEST(Simulate, SampleOnlyCheckWouldMissIt) {
 TEST(Simulate, TwentyMetreMissCountsConflictsAndNoCrash) {
   // Head-on on lines 20 m apart at 5 m/s: within 30 m while |dx| < sqrt(30^2 - 20^2) = 22.4 m,
   // dx = 300 - 10 t: t in (27.8, 32.2), the decision steps t = 28 ... 32.
-  const Scenario s = scenario({uav("a", {100, 250}, {{400, 250}}),
-                               uav("b", {400, 270}, {{100, 270}})});
+  const Scenario s =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {400, 270}, {{100, 270}})});
   const RunOutput out = run(s, "none");
   EXPECT_EQ(out.metrics.crashes, 0);
   EXPECT_EQ(out.metrics.crashed_uavs, 0);
@@ -81,9 +84,9 @@ TEST(Simulate, TwentyMetreMissCountsConflictsAndNoCrash) {
 
 TEST(Simulate, CrashedUavsAreRemovedAndTheRunGoesOn) {
   // a and b meet head-on at (250, 250) at t = 30; c flies far to the south and finishes.
-  const Scenario s = scenario({uav("a", {100, 250}, {{400, 250}}),
-                               uav("b", {400, 250}, {{100, 250}}),
-                               uav("c", {100, 100}, {{400, 100}})});
+  const Scenario s =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {400, 250}, {{100, 250}}),
+                uav("c", {100, 100}, {{400, 100}})});
   const RunOutput out = run(s, "none", Preset{}, true);
   const RunMetrics& m = out.metrics;
   EXPECT_EQ(m.crashes, 1);  // removed at once: no second event while they overlap
@@ -114,11 +117,10 @@ TEST(Simulate, CrashedUavsAreRemovedAndTheRunGoesOn) {
 
 TEST(Simulate, SurvivalRateIsUncrashedOverAll) {
   // Two crashing pairs and one survivor: (5 - 4) / 5.
-  const Scenario s = scenario({uav("a", {100, 250}, {{400, 250}}),
-                               uav("b", {400, 250}, {{100, 250}}),
-                               uav("c", {100, 100}, {{400, 100}}),
-                               uav("d", {100, 400}, {{400, 400}}),
-                               uav("e", {400, 400}, {{100, 400}})});
+  const Scenario s =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {400, 250}, {{100, 250}}),
+                uav("c", {100, 100}, {{400, 100}}), uav("d", {100, 400}, {{400, 400}}),
+                uav("e", {400, 400}, {{100, 400}})});
   const RunMetrics m = run(s, "none").metrics;
   EXPECT_EQ(m.crashes, 2);
   EXPECT_EQ(m.crashed_uavs, 4);
@@ -137,7 +139,7 @@ TEST(Simulate, StraightMissionHasDeviationRatioNearOne) {
   EXPECT_EQ(m.crashes, 0);
   EXPECT_EQ(m.conflicts, 0);
   EXPECT_TRUE(std::isinf(m.min_separation_m));  // nobody to be separated from
-  EXPECT_EQ(m.planner_calls, 0);                 // no threat, no planning
+  EXPECT_EQ(m.planner_calls, 0);                // no threat, no planning
 }
 
 TEST(Simulate, TurningMissionDeviatesMoreThanStraight) {
@@ -172,8 +174,8 @@ TEST(Simulate, CellRuleCountsASameCellCrash) {
 TEST(Simulate, CellRuleCountsASwapOfCells) {
   // Head-on 4.6 m apart sideways in the same row: at step 10 a is in cell 30 and b in 31,
   // at step 11 they have swapped.
-  const Scenario s = scenario({uav("a", {102.5, 250.2}, {{450, 250.2}}),
-                               uav("b", {207.5, 254.8}, {{50, 254.8}})});
+  const Scenario s =
+      scenario({uav("a", {102.5, 250.2}, {{450, 250.2}}), uav("b", {207.5, 254.8}, {{50, 254.8}})});
   EXPECT_EQ(run(s, "none").metrics.crashes, 0);
   Preset cell;
   ASSERT_TRUE(cell.apply({"crash_rule", "cell"}));
@@ -185,7 +187,8 @@ TEST(Simulate, CellRuleCountsASwapOfCells) {
 
 TEST(Simulate, CellRuleIgnoresCloseUavsInDifferentCells) {
   // 3 m apart, parallel, in rows 49 and 50: a crash by distance, none by the cell rule.
-  const Scenario s = scenario({uav("a", {100, 249}, {{400, 249}}), uav("b", {100, 252}, {{400, 252}})});
+  const Scenario s =
+      scenario({uav("a", {100, 249}, {{400, 249}}), uav("b", {100, 252}, {{400, 252}})});
   EXPECT_EQ(run(s, "none").metrics.crashes, 1);
   Preset cell;
   ASSERT_TRUE(cell.apply({"crash_rule", "cell"}));
@@ -193,17 +196,18 @@ TEST(Simulate, CellRuleIgnoresCloseUavsInDifferentCells) {
 }
 
 TEST(Simulate, CrashDistanceParameterIsHonoured) {
-  const Scenario s = scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {400, 270}, {{100, 270}})});
+  const Scenario s =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {400, 270}, {{100, 270}})});
   Preset wide;
   ASSERT_TRUE(wide.apply({"crash_distance_m", "25"}));
   EXPECT_EQ(run(s, "none", wide).metrics.crashes, 1);
 }
 
 TEST(Simulate, HeadOnAndCrossingAreResolvedByTheConservativePlanner) {
-  const Scenario head_on = scenario({uav("a", {100, 250}, {{400, 250}}),
-                                     uav("b", {400, 250}, {{100, 250}})});
-  const Scenario crossing = scenario({uav("a", {100, 250}, {{400, 250}}),
-                                      uav("b", {250, 100}, {{250, 400}})});
+  const Scenario head_on =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {400, 250}, {{100, 250}})});
+  const Scenario crossing =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {250, 100}, {{250, 400}})});
   for (const Scenario* s : {&head_on, &crossing}) {
     EXPECT_GE(run(*s, "none").metrics.crashes, 1);
     const RunMetrics m = run(*s, "astar-conservative").metrics;
@@ -216,16 +220,16 @@ TEST(Simulate, HeadOnAndCrossingAreResolvedByTheConservativePlanner) {
 }
 
 TEST(Simulate, HeadOnIsResolvedByTheAggressivePlanner) {
-  const Scenario head_on = scenario({uav("a", {100, 250}, {{400, 250}}),
-                                     uav("b", {400, 250}, {{100, 250}})});
+  const Scenario head_on =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {400, 250}, {{100, 250}})});
   const RunMetrics m = run(head_on, "astar-aggressive").metrics;
   EXPECT_EQ(m.crashes, 0);
   EXPECT_EQ(m.missions_completed, 2);
 }
 
 TEST(Simulate, CrossingIsResolvedByTheAggressivePlanner) {
-  const Scenario crossing = scenario({uav("a", {100, 250}, {{400, 250}}),
-                                      uav("b", {250, 100}, {{250, 400}})});
+  const Scenario crossing =
+      scenario({uav("a", {100, 250}, {{400, 250}}), uav("b", {250, 100}, {{250, 400}})});
   const RunMetrics m = run(crossing, "astar-aggressive").metrics;
   EXPECT_EQ(m.crashes, 0);
   EXPECT_EQ(m.missions_completed, 2);
@@ -244,7 +248,8 @@ TEST(Simulate, MaxTimeStopsTheRun) {
 }
 
 TEST(Simulate, AllWaypointsReachedInOrder) {
-  const Scenario s = scenario({uav("a", {100, 100}, {{150, 100}, {150, 150}, {100, 150}, {100, 100}})});
+  const Scenario s =
+      scenario({uav("a", {100, 100}, {{150, 100}, {150, 150}, {100, 150}, {100, 100}})});
   const RunMetrics m = run(s, "none").metrics;
   EXPECT_EQ(m.uavs[0].waypoints_reached, 4);
   EXPECT_EQ(m.uavs[0].waypoints_total, 4);

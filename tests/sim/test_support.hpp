@@ -1,9 +1,9 @@
 #pragma once
 // Small hand-built scenarios and a one-call run for the simulator tests.
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "core/angle.hpp"
 #include "planners/registry.hpp"

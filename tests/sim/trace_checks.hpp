@@ -1,10 +1,10 @@
 #pragma once
 // Checks on whole simulations, shared by the property tests: kinematics on every tick, the
 // field, and an independent recount of crashes and conflicts from the flown trace.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
-
-#include <gtest/gtest.h>
 
 #include "sim/test_support.hpp"
 #include "world/generator.hpp"
@@ -29,7 +29,7 @@ inline bool airborne_at(const std::vector<TraceSample>& samples, std::size_t k) 
 // `constant_speed`: also check that no tick is shorter than the arc allows (a clamp at the
 // field's edge shortens one).
 inline void check_trace(const Scenario& s, const Preset& preset, const RunOutput& out,
-                 double step_tolerance, bool constant_speed) {
+                        double step_tolerance, bool constant_speed) {
   ASSERT_TRUE(out.trace.has_value());
   const Trace& t = *out.trace;
   const double tick = preset.sim.tick_s;

@@ -1,9 +1,9 @@
 // The field and its cells: south-west corner at (0, 0), x east, y north.
 #include "world/field.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/angle.hpp"
 #include "world/uav.hpp"

@@ -1,12 +1,12 @@
 // The thesis generator (SPEC 2): seeded, nested, legs of leg_m, inside the margin, starts apart.
 #include "world/generator.hpp"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdint>
 #include <set>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "core/error.hpp"
 
@@ -56,7 +56,8 @@ TEST(Generator, NestedTheNUavScenarioIsTheFirstNOfTheLargest) {
         SCOPED_TRACE(testing::Message() << "size " << size << " seed " << seed << " n " << n);
         const Scenario small = generate_scenario({size, 5.0}, UavSpec{}, n, seed, params);
         ASSERT_EQ(small.uavs.size(), std::size_t(n));
-        for (int i = 0; i < n; ++i) expect_same_uav(small.uavs[std::size_t(i)], big.uavs[std::size_t(i)]);
+        for (int i = 0; i < n; ++i)
+          expect_same_uav(small.uavs[std::size_t(i)], big.uavs[std::size_t(i)]);
       }
     }
   }

@@ -2,9 +2,9 @@
 // speed * dt), the turn per tick never above max_turn_rate * dt, turning toward the command.
 #include "world/kinematics.hpp"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "core/angle.hpp"
 #include "core/rng.hpp"
@@ -35,9 +35,8 @@ TEST(FlyTick, SpeedConstantAndTurnRateBoundedOverSeeds) {
     const double max_turn = spec.max_turn_rate_rad_s * dt;
     for (int i = 0; i < 200; ++i) {
       // Mostly random headings; sometimes a command within one tick's reach.
-      const double command = (i % 5 == 0)
-                                 ? pose.heading_rad + rng.uniform(-max_turn, max_turn)
-                                 : rng.uniform(-10.0, 10.0);
+      const double command = (i % 5 == 0) ? pose.heading_rad + rng.uniform(-max_turn, max_turn)
+                                          : rng.uniform(-10.0, 10.0);
       const FlownTick t = fly_tick(pose, spec, command, dt);
       const Vec2 delta = t.pose.position - pose.position;
       const double chord = norm(delta);

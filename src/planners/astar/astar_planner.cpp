@@ -102,7 +102,6 @@ class SpaceTimeGrid {
     return std::min({c.ix, c.iy, cells_ - 1 - c.ix, cells_ - 1 - c.iy});
   }
 
-
   [[nodiscard]] double heuristic(const State& s) const {
     const auto intruders = danger_.at(s.step);
     return kind_ == HeuristicKind::kConservative
@@ -123,8 +122,7 @@ class SpaceTimeGrid {
       const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
       const double elapsed = s.elapsed_s + length_cells * field_.cell_m / speed_mps_;
       const State n{next, heading, elapsed, step_of(elapsed)};
-      const int to_step = n.step;
-      if (danger_.move_blocked(s.cell, from_step, next, to_step)) continue;
+      if (danger_.move_blocked(s.cell, from_step, next, n.step)) continue;
       visit(n, length_cells);
     }
   }
@@ -159,17 +157,25 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
   const DangerGrid danger(field, request.intruders, request.step_s, params_.danger_radius_cells);
   const Cell goal = field.cell_of(request.goal_m);
-  const SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_, params_);
+  const SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_,
+                            params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
                              nearest_heading_index(request.own.heading_rad), 0.0, 0};
-  const auto search = best_first_search(space, start, std::size_t(params_.node_budget), work_->search);
+  const auto search =
+      best_first_search(space, start, std::size_t(params_.node_budget), work_->search);
 
   PlanResult result;
   result.nodes_expanded = search.nodes_expanded;
   switch (search.outcome) {
-    case SearchOutcome::kFound: result.status = PlanStatus::kPlanned; break;
-    case SearchOutcome::kExhausted: result.status = PlanStatus::kNoPath; break;
-    case SearchOutcome::kBudgetExhausted: result.status = PlanStatus::kBudgetExhausted; break;
+    case SearchOutcome::kFound:
+      result.status = PlanStatus::kPlanned;
+      break;
+    case SearchOutcome::kExhausted:
+      result.status = PlanStatus::kNoPath;
+      break;
+    case SearchOutcome::kBudgetExhausted:
+      result.status = PlanStatus::kBudgetExhausted;
+      break;
   }
   // The UAV's own cell is where it is now. A found path ends at the waypoint itself; a partial
   // one (fallback) at the most promising cell the search reached.

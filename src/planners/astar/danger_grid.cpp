@@ -63,7 +63,8 @@ bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) co
   const auto after = at(step_to);
   for (std::size_t i = 0; i < intruders_.size(); ++i) {
     const Cell c = after[i].cell;
-    if (std::abs(c.ix - to.ix) <= radius_cells_ && std::abs(c.iy - to.iy) <= radius_cells_) return true;
+    if (std::abs(c.ix - to.ix) <= radius_cells_ && std::abs(c.iy - to.iy) <= radius_cells_)
+      return true;
     if (c == from && before[i].cell == to) return true;
   }
   return false;

@@ -21,8 +21,7 @@ struct IntruderAtStep {
 
 class DangerGrid {
  public:
-  DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
-             int radius_cells);
+  DangerGrid(const Field& field, std::span<const Track> intruders, double step_s, int radius_cells);
 
   [[nodiscard]] std::size_t intruder_count() const { return intruders_.size(); }
   [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;

@@ -41,7 +41,7 @@ double conservative_heuristic(Cell node, int heading_index, Cell goal,
     const int dx = intruder.cell.ix - node.ix;
     const int dy = intruder.cell.iy - node.iy;
     const double ahead = dx * intruder.velocity_mps.x + dy * intruder.velocity_mps.y;  // < 0
-    const int toward = off.ix * dx + off.iy * dy;                                     // > 0
+    const int toward = off.ix * dx + off.iy * dy;                                      // > 0
     const int side = off.ix * dy - off.iy * dx;  // cross(dir, rel): < 0 on the right
     double gain = toward > 0 ? params.approach_gain : params.retreat_gain;
     if (side < 0) gain *= params.right_of_way_gain;
@@ -68,7 +68,8 @@ double aggressive_heuristic(Cell node, int heading_index, Cell goal,
       tie_break += params.aggressive_tie_break;
     }
   }
-  return params.aggressive_weight * (goal_cells + params.aggressive_k * (2.0 * field_cells - spread)) +
+  return params.aggressive_weight *
+             (goal_cells + params.aggressive_k * (2.0 * field_cells - spread)) +
          tie_break;
 }
 
