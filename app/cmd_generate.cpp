@@ -37,7 +37,7 @@ void add_generate(CLI::App& app, Action& action) {
   auto o = std::make_shared<GenerateOptions>();
   auto* cmd = app.add_subcommand(
       "generate",
-      "Write a thesis scenario: each UAV a random start and waypoints one leg apart (SPEC 2). "
+      "Write a thesis scenario: each UAV a random start and waypoints one leg apart (thesis 4.1). "
       "The N-UAV scenario of a seed is the first N UAVs of any larger one.");
   cmd->add_option("--uavs", o->uavs, "number of UAVs")
       ->check(CLI::Range(1, 100000))

@@ -107,7 +107,7 @@ void add_simulate(CLI::App& app, Action& action) {
   auto o = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand(
       "simulate",
-      "Fly a scenario with a planner and print the metrics (SPEC 5). Several "
+      "Fly a scenario with a planner and print the metrics. Several "
       "planners (--planner a,b or repeated) run the same scenario side by side.");
   cmd->add_option("file", o->file, "scenario file (JSON)")->required();
   cmd->add_option("--planner", o->planners, "planner name(s); `uavca planners` lists them")

@@ -14,8 +14,8 @@ PlannerEntry astar_entry(HeuristicKind kind) {
   e.summary = conservative
                   ? "space-time A* with dangerous grids and the conservative heuristic (Eq. 3.4): "
                     "intruder-awareness sign tests and rules of the air"
-                  : "space-time A* with dangerous grids and the aggressive heuristic (Eq. 3.5, "
-                    "goal distance outside the danger sum as SPEC 4 corrects it)";
+                  : "space-time A* with dangerous grids and the aggressive heuristic (Eq. 3.5 "
+                    "corrected: the goal distance outside the danger sum, distances capped)";
   e.source = "thesis 3.2-3.3";
   e.params = table.describe(AstarParams{});
   e.accepts = [&table](std::string_view key) { return table.has(key); };
@@ -31,7 +31,7 @@ PlannerEntry none_entry() {
   PlannerEntry e;
   e.name = "none";
   e.summary = "no avoidance: straight to the waypoints (the baseline)";
-  e.source = "SPEC 6";
+  e.source = "baseline";
   e.accepts = [](std::string_view) { return false; };
   e.configure = [](std::span<const ParamOverride> overrides) -> PlannerFactory {
     if (!overrides.empty()) {
