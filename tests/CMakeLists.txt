@@ -30,7 +30,7 @@ uavca_test(uavca_planners_test
 
 uavca_test(uavca_sim_test
   SOURCES sim/crash_check_test.cpp sim/simulator_test.cpp sim/simulator_properties_test.cpp
-          sim/preset_test.cpp sim/metrics_test.cpp
+          sim/preset_test.cpp sim/metrics_test.cpp sim/acceptance_test.cpp
   DEPS uavca::sim uavca::planners)
 
 uavca_test(uavca_io_test
