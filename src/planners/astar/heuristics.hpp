@@ -2,6 +2,7 @@
 // The thesis's two heuristics (3.3.3), as pure functions over cells so they can be checked by
 // hand. Distances are Manhattan, in cells: "every unit of the x, y difference can be treated
 // as moving one grid" (3.2.1).
+#include <cstdlib>
 #include <span>
 
 #include "core/vec2.hpp"
@@ -12,9 +13,15 @@
 namespace uavca {
 
 // The 8 headings of the search, clockwise from north: N, NE, E, SE, S, SW, W, NW.
-[[nodiscard]] Cell heading_offset(int heading_index);
+[[nodiscard]] inline Cell heading_offset(int heading_index) {
+  static constexpr Cell kOffsets[8] = {{0, 1},  {1, 1},   {1, 0},  {1, -1},
+                                       {0, -1}, {-1, -1}, {-1, 0}, {-1, 1}};
+  return kOffsets[((heading_index % 8) + 8) % 8];
+}
 
-[[nodiscard]] int manhattan_cells(Cell a, Cell b);
+[[nodiscard]] inline int manhattan_cells(Cell a, Cell b) {
+  return std::abs(a.ix - b.ix) + std::abs(a.iy - b.iy);
+}
 
 // The intruder-awareness sign tests of 3.2.1 turned into the factor on alpha_i and beta_i:
 // - the node lies ahead of the intruder (relative position times its velocity is negative,
@@ -23,8 +30,21 @@ namespace uavca {
 // - behind it (the intruder moves away from the node): behind_gain;
 // - ahead of it with the intruder on the move's right (crossing in front, a left turn in a
 //   head-on): times right_of_way_gain, the rules of the air.
-[[nodiscard]] double awareness_gain(Cell node, int heading_index, const IntruderAtStep& intruder,
-                                    const AstarParams& params);
+// Inline: it runs for every intruder of every node a search generates.
+[[nodiscard]] inline double awareness_gain(Cell node, int heading_index,
+                                           const IntruderAtStep& intruder,
+                                           const AstarParams& params) {
+  const Cell off = heading_offset(heading_index);
+  const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
+  const Vec2 dir{double(off.ix), double(off.iy)};
+  // Per-axis products of relative position and the intruder's velocity, summed: negative when
+  // the intruder closes on the node.
+  const bool node_ahead_of_intruder = dot(rel, intruder.velocity_mps) < 0.0;
+  if (!node_ahead_of_intruder) return params.behind_gain;
+  double gain = dot(dir, rel) > 0.0 ? params.approach_gain : params.retreat_gain;
+  if (cross(dir, rel) < 0.0) gain *= params.right_of_way_gain;
+  return gain;
+}
 
 // Eq. 3.4: H = sum_i [ alpha_i (|X0-Xg| + |Y0-Yg|) + beta_i (lambda - (|Xi-X0| + |Yi-Y0|)) ],
 // alpha_i = alpha * gain_i, beta_i = beta * gain_i. The proximity term is floored at zero, so
