@@ -33,31 +33,6 @@ std::span<const IntruderAtStep> DangerGrid::extend_to(std::size_t k) const {
   return by_step_[k];
 }
 
-std::optional<Cell> DangerGrid::cell_at(std::size_t i, int step) const {
-  const Cell c = at(step)[i].cell;
-  if (!field_.in_grid(c)) return std::nullopt;
-  return c;
-}
-
-bool DangerGrid::blocked(Cell cell, int step) const {
-  for (const auto& at : this->at(step)) {
-    if (std::abs(at.cell.ix - cell.ix) <= radius_cells_ &&
-        std::abs(at.cell.iy - cell.iy) <= radius_cells_) {
-      return true;
-    }
-  }
-  return false;
-}
-
-bool DangerGrid::swaps(Cell from, int step_from, Cell to, int step_to) const {
-  const auto before = at(step_from);
-  const auto after = at(step_to);
-  for (std::size_t i = 0; i < intruders_.size(); ++i) {
-    if (before[i].cell == to && after[i].cell == from) return true;
-  }
-  return false;
-}
-
 bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) const {
   const auto before = at(step_from);
   const auto after = at(step_to);

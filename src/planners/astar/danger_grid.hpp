@@ -4,7 +4,6 @@
 // intruder's predicted cell is blocked, and so is a move that swaps cells with it. The
 // predictions of a step are computed once, the first time the search reaches that step.
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -23,8 +22,6 @@ class DangerGrid {
  public:
   DangerGrid(const Field& field, std::span<const Track> intruders, double step_s, int radius_cells);
 
-  [[nodiscard]] std::size_t intruder_count() const { return intruders_.size(); }
-  [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;
   // Every intruder at `step`. A cell may lie outside the grid: an intruder predicted to have
   // left the field still counts in the heuristics (were it dropped, H would fall by its whole
   // term the moment it left, and the search would be rewarded for flying loops until then).
@@ -32,16 +29,13 @@ class DangerGrid {
     const auto k = std::size_t(step < 0 ? 0 : step);
     return k < by_step_.size() ? std::span<const IntruderAtStep>(by_step_[k]) : extend_to(k);
   }
-  // The intruder's predicted cell at `step`; none once it is predicted outside the field.
-  [[nodiscard]] std::optional<Cell> cell_at(std::size_t intruder, int step) const;
-  // Blocked: some intruder is predicted within the danger radius of `cell` at `step`.
-  [[nodiscard]] bool blocked(Cell cell, int step) const;
-  // A move from `from` (at step_from) to `to` (at step_to) that an intruder makes the other way.
-  [[nodiscard]] bool swaps(Cell from, int step_from, Cell to, int step_to) const;
-  // blocked(to, step_to) or swaps(...): the check of one move, in one pass over the intruders.
+  // A move from `from` (at step_from) to `to` (at step_to) is blocked when some intruder is
+  // predicted within the danger radius of `to` at step_to, or makes the move the other way
+  // (a swap of cells between the two steps).
   [[nodiscard]] bool move_blocked(Cell from, int step_from, Cell to, int step_to) const;
 
  private:
+  [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;
   std::span<const IntruderAtStep> extend_to(std::size_t step) const;
 
   Field field_;
