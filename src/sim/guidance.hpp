@@ -21,7 +21,6 @@ class PathPursuit {
   explicit PathPursuit(std::vector<Vec2> path) : path_(std::move(path)) {}
 
   [[nodiscard]] bool empty() const { return path_.size() < 2; }
-  [[nodiscard]] const std::vector<Vec2>& points() const { return path_; }
   [[nodiscard]] double command(const Pose& pose, double lookahead_m);
 
  private:
