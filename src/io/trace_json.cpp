@@ -47,8 +47,10 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset, const 
   for (const auto& p : trace.plans) {
     json path = json::array();
     for (const Vec2 q : p.path_m) path.push_back({mm(q.x), mm(q.y)});
-    plans.push_back(
-        {{"t", mm(p.time_s)}, {"uav", scenario.uavs[p.uav].id}, {"path", std::move(path)}});
+    plans.push_back({{"t", mm(p.time_s)},
+                     {"uav", scenario.uavs[p.uav].id},
+                     {"status", to_string(p.status)},
+                     {"path", std::move(path)}});
   }
   json doc = {{"format", "uavca-trace"},
               {"version", kTraceFormatVersion},

@@ -182,7 +182,7 @@ class Run {
       } else if (!result.path_m.empty()) {
         std::vector<Vec2> path{f.pose.position};
         path.insert(path.end(), result.path_m.begin(), result.path_m.end());
-        if (trace_) trace_->plans.push_back({now, airborne[a], path});
+        if (trace_) trace_->plans.push_back({now, airborne[a], result.status, path});
         f.pursuit = PathPursuit(std::move(path));
       }
       // A fallback with no path keeps flying the last plan if there is one, else the mission.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
+#include "plan/planner.hpp"
 
 namespace uavca {
 
@@ -22,7 +23,8 @@ struct TraceSample {
 struct TracePlan {
   double time_s = 0.0;
   std::size_t uav = 0;
-  std::vector<Vec2> path_m;  // from the UAV's position at time_s to its goal
+  PlanStatus status = PlanStatus::kPlanned;  // a fallback's partial path is recorded too
+  std::vector<Vec2> path_m;  // from the UAV's position at time_s to its goal (or as far as it got)
 };
 
 struct Trace {
