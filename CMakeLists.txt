@@ -33,6 +33,8 @@ endif()
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
 
 # One library target per module; dependencies run one way:
 # core <- world <- detect <- plan <- planners ; sim sees only plan's interfaces ; io knows formats.

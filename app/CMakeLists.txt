@@ -1,3 +1,6 @@
 add_executable(uavca main.cpp run_options.cpp cmd_generate.cpp cmd_simulate.cpp cmd_detect.cpp
-               cmd_catalogue.cpp)
-target_link_libraries(uavca PRIVATE uavca::io uavca::planners CLI11::CLI11)
+               cmd_catalogue.cpp cmd_study.cpp)
+# `uavca report` runs the figure and report script of the source tree (or $UAVCA_REPORT_SCRIPT).
+target_compile_definitions(uavca PRIVATE
+  UAVCA_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/report/make_report.py")
+target_link_libraries(uavca PRIVATE uavca::io uavca::study uavca::planners CLI11::CLI11)

@@ -13,5 +13,6 @@ void add_generate(CLI::App& app, Action& action);
 void add_simulate(CLI::App& app, Action& action);
 void add_detect(CLI::App& app, Action& action);
 void add_catalogue(CLI::App& app, Action& action);  // `planners` and `params`
+void add_study(CLI::App& app, Action& action);      // `study`, `merge` and `report`
 
 }  // namespace uavca::app

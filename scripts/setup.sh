@@ -9,6 +9,8 @@ packages=(
   nlohmann-json3-dev libcli11-dev  # scenario/result JSON, the command line
   libgtest-dev libgmock-dev        # tests
   libbenchmark-dev                 # benchmarks
+  libsqlite3-dev                   # the studies' results store
+  python3-matplotlib               # the studies' figures (run by /usr/bin/python3)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -18,5 +18,7 @@ uavca_module(planners SOURCES planners/registry.cpp
              DEPS uavca::planner_none uavca::planner_astar)
 uavca_module(sim SOURCES sim/guidance.cpp sim/crash_check.cpp sim/metrics.cpp sim/simulator.cpp
              sim/preset.cpp DEPS uavca::plan)
+uavca_module(study SOURCES study/study_spec.cpp study/study_runner.cpp DEPS uavca::sim Threads::Threads)
 uavca_module(io SOURCES io/scenario_json.cpp io/result_json.cpp io/trace_json.cpp io/atomic_file.cpp
-             DEPS uavca::sim nlohmann_json::nlohmann_json)
+             io/results_store.cpp
+             DEPS uavca::sim uavca::study nlohmann_json::nlohmann_json SQLite::SQLite3)

@@ -1,0 +1,267 @@
+// uavca study / merge / report: the thesis's experiment as a command (SPEC 6).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/results_store.hpp"
+#include "planners/registry.hpp"
+#include "run_options.hpp"
+#include "study/study_runner.hpp"
+
+namespace uavca::app {
+namespace {
+
+struct StudyOptions {
+  StudySpec spec;
+  int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
+  std::string out = "results";
+  std::string shard;  // "K/N"
+  bool report = true;
+  RunOptions run;
+};
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  int k = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n) {
+    throw InputError("--shard expects K/N with 1 <= K <= N, got '" + text + "'");
+  }
+  return {k, n};
+}
+
+// What gives a stored run its meaning besides its key: a store holds runs of one setting only.
+std::string settings_json(const StudySpec& spec, const Preset& preset,
+                          const std::vector<ParamOverride>& planner_overrides) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& p : preset.describe()) params[p.name] = p.value;
+  nlohmann::json planner = nlohmann::json::object();
+  for (const auto& o : planner_overrides) planner[o.key] = o.value;
+  return nlohmann::json{{"seed", std::to_string(spec.seed)},
+                        {"preset", preset.name},
+                        {"params", params},
+                        {"planner_params", planner}}
+      .dump();
+}
+
+std::string clock_text(double s) {
+  char buf[32];
+  const int t = int(s + 0.5);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%dh%02dm", t / 3600, t / 60 % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%dm%02ds", t / 60, t % 60);
+  return buf;
+}
+
+// A progress line rewritten in place on a terminal; plain lines every 10 s elsewhere.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(std::size_t skipped) : tty_(::isatty(2) != 0), skipped_(skipped) {}
+  void operator()(const StudyProgress& p) {
+    const bool last = p.done == p.total;
+    if (!tty_ && !last && p.elapsed_s < next_line_s_) return;
+    next_line_s_ = p.elapsed_s + 10.0;
+    const double rate = p.elapsed_s > 0 ? double(p.done) / p.elapsed_s : 0.0;
+    const double left = rate > 0 ? double(p.total - p.done) / rate : 0.0;
+    std::fprintf(stderr, "%sstudy: %zu/%zu runs (%zu already stored), %.1f runs/s, %s left%s",
+                 tty_ ? "\r" : "", p.done, p.total, skipped_, rate, clock_text(left).c_str(),
+                 tty_ && !last ? "   " : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool tty_;
+  std::size_t skipped_;
+  double next_line_s_ = 0.0;
+};
+
+int run_report(const std::string& dir);
+
+void write_study_json(const std::string& out, const StudySpec& spec, const std::string& settings) {
+  nlohmann::json doc = nlohmann::json::parse(settings);
+  doc["planners"] = spec.planners;
+  doc["uavs"] = spec.uav_counts;
+  doc["fields"] = spec.fields_m;
+  doc["scenarios"] = spec.scenarios;
+  write_file_atomically(std::filesystem::path(out) / "study.json", doc.dump(2) + "\n");
+}
+
+int run_study_command(StudyOptions& o) {
+  StudySpec& spec = o.spec;
+  std::vector<ParamOverride> planner_overrides;
+  const Preset preset = o.run.resolve(&planner_overrides);
+  spec.preset = preset.name;
+  if (spec.planners.empty()) throw InputError("--planners: give at least one planner");
+  if (o.jobs < 1) throw InputError("--jobs must be at least 1");
+  for (const int n : spec.uav_counts) {
+    if (n < 1)
+      throw InputError("--uavs: every UAV count must be at least 1, got " + std::to_string(n));
+  }
+  for (const double f : spec.fields_m) {
+    if (!(f > 0.0) || f > 1e6) throw InputError("--fields: a field size must be in (0, 1e6] m");
+  }
+  if (spec.scenarios < 1) throw InputError("--scenarios must be at least 1");
+  std::sort(spec.uav_counts.begin(), spec.uav_counts.end());
+  spec.uav_counts.erase(std::unique(spec.uav_counts.begin(), spec.uav_counts.end()),
+                        spec.uav_counts.end());
+
+  PlannerFactories factories;
+  for (const auto& name : spec.planners) {
+    const PlannerEntry* entry = find_planner(name);
+    if (entry == nullptr) {
+      throw InputError("unknown planner '" + name + "' (known: " + planner_names() + ")");
+    }
+    std::vector<ParamOverride> mine;
+    for (const auto& ov : planner_overrides) {
+      if (entry->accepts(ov.key)) mine.push_back(ov);
+    }
+    factories.emplace_back(name, entry->configure(mine));
+  }
+  for (const auto& ov : planner_overrides) {
+    bool used = false;
+    for (const auto& name : spec.planners) used = used || find_planner(name)->accepts(ov.key);
+    if (!used)
+      throw InputError("unknown parameter '" + ov.key + "' for the planners of this study");
+  }
+
+  std::vector<RunKey> runs = enumerate_runs(spec);
+  if (!o.shard.empty()) {
+    const auto [k, n] = parse_shard(o.shard);
+    runs = shard_of(runs, k, n);
+  }
+
+  ResultsStore store(o.out);
+  const std::string settings = settings_json(spec, preset, planner_overrides);
+  store.bind_settings(settings);
+  const auto finished = store.finished_run_ids();
+  std::vector<RunKey> todo;
+  for (const auto& r : runs) {
+    if (!finished.contains(r.id())) todo.push_back(r);
+  }
+  std::fprintf(stderr, "study: %zu runs in the grid, %zu already in %s, %zu to do on %d workers\n",
+               runs.size(), runs.size() - todo.size(), o.out.c_str(), todo.size(), o.jobs);
+
+  ProgressPrinter progress(runs.size() - todo.size());
+  StudyCallbacks callbacks;
+  callbacks.on_batch = [&](std::vector<RunRecord>&& batch) { store.add(batch); };
+  callbacks.on_progress = [&](const StudyProgress& p) { progress(p); };
+  run_study(todo, spec, preset, factories, o.jobs, callbacks);
+
+  store.export_csv(o.out);
+  write_study_json(o.out, spec, settings);
+  std::fprintf(stderr, "study: %zu runs stored in %s/results.sqlite (runs.csv, uavs.csv)\n",
+               store.run_count(), o.out.c_str());
+  return o.report ? run_report(o.out) : 0;
+}
+
+// Runs the report script with Debian's python (`/usr/bin/python3`, where python3-matplotlib
+// is); no shell is involved, so no folder name needs quoting.
+int run_report(const std::string& dir) {
+  const char* script_env = std::getenv("UAVCA_REPORT_SCRIPT");
+  const std::string script = script_env ? script_env : UAVCA_REPORT_SCRIPT;
+  const char* python_env = std::getenv("UAVCA_PYTHON");
+  const std::string python = python_env ? python_env : "/usr/bin/python3";
+  if (::access(script.c_str(), R_OK) != 0)
+    throw InputError("report script '" + script + "' not found");
+  if (::access(python.c_str(), X_OK) != 0) {
+    throw InputError("'" + python + "' not found: the report needs Debian's python3-matplotlib");
+  }
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("cannot start the report script");
+  if (pid == 0) {
+    ::execl(python.c_str(), python.c_str(), script.c_str(), dir.c_str(),
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return 0;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 2) return 2;
+  std::fprintf(stderr, "uavca: the report script failed\n");
+  return 1;
+}
+
+int run_report_command(const std::string& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw InputError("no study folder '" + dir + "'");
+  if (std::filesystem::exists(std::filesystem::path(dir) / "results.sqlite")) {
+    ResultsStore(dir).export_csv(dir);
+  }
+  return run_report(dir);
+}
+
+int run_merge(const std::string& out, const std::vector<std::string>& shards) {
+  for (const auto& dir : shards) {
+    if (!std::filesystem::exists(std::filesystem::path(dir) / "results.sqlite")) {
+      throw InputError("no results store in '" + dir + "'");
+    }
+  }
+  ResultsStore into(out);
+  for (const auto& dir : shards) into.merge_from(ResultsStore(dir));
+  into.export_csv(out);
+  std::fprintf(stderr, "merge: %zu runs in %s/results.sqlite\n", into.run_count(), out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_study(CLI::App& app, Action& action) {
+  auto o = std::make_shared<StudyOptions>();
+  auto* cmd = app.add_subcommand(
+      "study",
+      "Run a study: every planner on the same seeded scenarios over a grid of fields "
+      "and UAV counts, in parallel, into DIR/results.sqlite (resumable), then the report. "
+      "With no flags, the thesis study.");
+  cmd->add_option("--planners", o->spec.planners,
+                  "planners, comma-separated (none is the baseline)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--uavs", o->spec.uav_counts, "UAV counts, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--fields", o->spec.fields_m, "field sizes in metres, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--scenarios", o->spec.scenarios, "scenarios per configuration")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->spec.seed, "the study's seed (scenario s has its own derived seed)")
+      ->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->capture_default_str();
+  cmd->add_option("--out", o->out, "results folder")->capture_default_str();
+  cmd->add_option("--shard", o->shard,
+                  "run only shard K of N (K/N) of the grid, for batch systems");
+  cmd->add_flag("!--no-report", o->report, "skip the figures and report.md");
+  o->run.add_to(*cmd);
+  cmd->callback([o, &action] { action = [o] { return run_study_command(*o); }; });
+
+  auto report_dir = std::make_shared<std::string>();
+  auto* report = app.add_subcommand(
+      "report", "Write DIR/figures (PNG, SVG) and DIR/report.md from a study's results.");
+  report->add_option("dir", *report_dir, "study folder")->required();
+  report->callback(
+      [report_dir, &action] { action = [report_dir] { return run_report_command(*report_dir); }; });
+
+  auto merge_out = std::make_shared<std::string>("results");
+  auto merge_in = std::make_shared<std::vector<std::string>>();
+  auto* merge = app.add_subcommand(
+      "merge", "Join shard stores into one (refusing duplicate runs and mismatched settings).");
+  merge->add_option("--out", *merge_out, "merged results folder")->capture_default_str();
+  merge->add_option("dirs", *merge_in, "shard folders")->required();
+  merge->callback([merge_out, merge_in, &action] {
+    action = [merge_out, merge_in] { return run_merge(*merge_out, *merge_in); };
+  });
+}
+
+}  // namespace uavca::app

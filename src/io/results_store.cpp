@@ -1,0 +1,317 @@
+#include "io/results_store.hpp"
+
+#include <sqlite3.h>
+
+#include <charconv>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace uavca {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kFormat = "uavca-results-1";
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS runs(
+  run_id TEXT PRIMARY KEY, field_m REAL NOT NULL, uavs INTEGER NOT NULL,
+  scenario INTEGER NOT NULL, scenario_seed TEXT NOT NULL, planner TEXT NOT NULL,
+  crash_rule TEXT NOT NULL, crashes INTEGER, crashed_uavs INTEGER, conflicts INTEGER,
+  survival_rate REAL, deviation_ratio_mean REAL, deviation_ratio_max REAL,
+  min_separation_m REAL, missions_completed INTEGER, time_to_complete_s_mean REAL,
+  duration_s REAL, planner_calls INTEGER, plan_time_ms_p50 REAL, plan_time_ms_p99 REAL,
+  plan_time_ms_max REAL, nodes_expanded INTEGER, fallbacks INTEGER, boundary_clamps INTEGER);
+CREATE TABLE IF NOT EXISTS uavs(
+  run_id TEXT NOT NULL, uav_index INTEGER NOT NULL, uav_id TEXT NOT NULL, crashed INTEGER,
+  crash_time_s REAL, waypoints_reached INTEGER, waypoints_total INTEGER, completed INTEGER,
+  completion_time_s REAL, distance_flown_m REAL, straight_length_m REAL,
+  deviation_ratio REAL, planner_calls INTEGER, fallbacks INTEGER,
+  PRIMARY KEY(run_id, uav_index));
+)sql";
+
+// A prepared statement that finalises itself.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) {
+      throw InputError(std::string("results store: ") + sqlite3_errmsg(db));
+    }
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.c_str(), int(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    if (std::isfinite(v))
+      sqlite3_bind_double(stmt_, i, v);
+    else
+      sqlite3_bind_null(stmt_, i);
+    return *this;
+  }
+  Statement& bind(int i, std::int64_t v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, int v) { return bind(i, std::int64_t(v)); }
+  Statement& bind(int i, bool v) { return bind(i, std::int64_t(v ? 1 : 0)); }
+  Statement& bind(int i, const std::optional<double>& v) {
+    if (v)
+      sqlite3_bind_double(stmt_, i, *v);
+    else
+      sqlite3_bind_null(stmt_, i);
+    return *this;
+  }
+
+  // Steps once; true while rows come.
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throw InputError(std::string("results store: ") + sqlite3_errmsg(db_));
+  }
+  void run_and_reset() {
+    step();
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+  [[nodiscard]] int columns() const { return sqlite3_column_count(stmt_); }
+  [[nodiscard]] std::string name(int i) const { return sqlite3_column_name(stmt_, i); }
+  [[nodiscard]] std::string text(int i) const {
+    const auto* t = sqlite3_column_text(stmt_, i);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+  // A CSV cell: empty for NULL; reals in their shortest round-trip form.
+  [[nodiscard]] std::string cell(int i) const {
+    switch (sqlite3_column_type(stmt_, i)) {
+      case SQLITE_NULL:
+        return "";
+      case SQLITE_INTEGER:
+        return std::to_string(sqlite3_column_int64(stmt_, i));
+      case SQLITE_FLOAT: {
+        char buf[32];
+        const auto r = std::to_chars(buf, buf + sizeof buf, sqlite3_column_double(stmt_, i));
+        return std::string(buf, r.ptr);
+      }
+      default:
+        return text(i);
+    }
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+std::string first_difference(const std::string& a, const std::string& b) {
+  const auto ja = nlohmann::json::parse(a, nullptr, false);
+  const auto jb = nlohmann::json::parse(b, nullptr, false);
+  if (ja.is_object() && jb.is_object()) {
+    for (const auto& [k, v] : ja.items()) {
+      if (!jb.contains(k)) return k + " (missing)";
+      if (jb[k] != v) return k + " (" + v.dump() + " stored, " + jb[k].dump() + " now)";
+    }
+    for (const auto& [k, v] : jb.items()) {
+      if (!ja.contains(k)) return k + " (new)";
+    }
+  }
+  return "settings";
+}
+
+}  // namespace
+
+ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError("cannot use '" + dir.string() + "' as a results folder");
+  }
+  if (sqlite3_open(path_.c_str(), &db_) != SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw InputError("cannot open '" + path_.string() + "': " + why);
+  }
+  sqlite3_busy_timeout(db_, 10000);
+  try {
+    exec("PRAGMA journal_mode=WAL;");
+    exec("PRAGMA synchronous=NORMAL;");
+    exec(kSchema);
+    Statement get(db_, "SELECT value FROM meta WHERE key='format'");
+    if (get.step()) {
+      if (get.text(0) != kFormat) {
+        throw InputError("'" + path_.string() + "' is a results store of another format (" +
+                         get.text(0) + ")");
+      }
+    } else {
+      Statement put(db_, "INSERT INTO meta(key, value) VALUES('format', ?)");
+      put.bind(1, std::string(kFormat)).run_and_reset();
+    }
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+ResultsStore::~ResultsStore() { sqlite3_close(db_); }
+
+void ResultsStore::exec(const char* sql) const {
+  char* error = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+    const std::string why = error ? error : "unknown error";
+    sqlite3_free(error);
+    throw InputError("results store '" + path_.string() + "': " + why);
+  }
+}
+
+std::string ResultsStore::settings() const {
+  Statement get(db_, "SELECT value FROM meta WHERE key='settings'");
+  return get.step() ? get.text(0) : std::string();
+}
+
+void ResultsStore::bind_settings(const std::string& settings_json) {
+  const std::string stored = settings();
+  if (stored.empty()) {
+    Statement put(db_, "INSERT INTO meta(key, value) VALUES('settings', ?)");
+    put.bind(1, settings_json).run_and_reset();
+    return;
+  }
+  if (stored != settings_json) {
+    throw InputError("'" + path_.string() + "' holds runs made with other settings (" +
+                     first_difference(stored, settings_json) +
+                     "); use another --out folder, or the same settings");
+  }
+}
+
+std::set<std::string> ResultsStore::finished_run_ids() const {
+  std::set<std::string> ids;
+  Statement q(db_, "SELECT run_id FROM runs");
+  while (q.step()) ids.insert(q.text(0));
+  return ids;
+}
+
+std::size_t ResultsStore::run_count() const {
+  Statement q(db_, "SELECT COUNT(*) FROM runs");
+  q.step();
+  return std::size_t(std::stoull(q.cell(0)));
+}
+
+void ResultsStore::add(std::span<const RunRecord> records) {
+  exec("BEGIN IMMEDIATE;");
+  try {
+    Statement run(db_, "INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement uav(db_, "INSERT INTO uavs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    for (const auto& r : records) {
+      const RunMetrics& m = r.metrics;
+      const std::string id = r.key.id();
+      run.bind(1, id)
+          .bind(2, r.key.field_m)
+          .bind(3, r.key.uavs)
+          .bind(4, r.key.scenario)
+          .bind(5, std::to_string(r.scenario_seed))
+          .bind(6, r.key.planner)
+          .bind(7, std::string(m.crash_rule == CrashRule::kCell ? "cell" : "distance"))
+          .bind(8, m.crashes)
+          .bind(9, m.crashed_uavs)
+          .bind(10, m.conflicts)
+          .bind(11, m.survival_rate)
+          .bind(12, m.deviation_ratio_mean)
+          .bind(13, m.deviation_ratio_max)
+          .bind(14, m.min_separation_m)
+          .bind(15, m.missions_completed)
+          .bind(16, m.time_to_complete_s_mean)
+          .bind(17, m.duration_s)
+          .bind(18, m.planner_calls)
+          .bind(19, m.plan_time_ms_p50)
+          .bind(20, m.plan_time_ms_p99)
+          .bind(21, m.plan_time_ms_max)
+          .bind(22, m.nodes_expanded)
+          .bind(23, m.fallbacks)
+          .bind(24, m.boundary_clamps)
+          .run_and_reset();
+      for (std::size_t i = 0; i < m.uavs.size(); ++i) {
+        const UavOutcome& u = m.uavs[i];
+        uav.bind(1, id)
+            .bind(2, std::int64_t(i))
+            .bind(3, u.id)
+            .bind(4, u.crashed)
+            .bind(5, u.crash_time_s)
+            .bind(6, u.waypoints_reached)
+            .bind(7, u.waypoints_total)
+            .bind(8, u.completed)
+            .bind(9, u.completion_time_s)
+            .bind(10, u.distance_flown_m)
+            .bind(11, u.straight_length_m)
+            .bind(12, u.deviation_ratio)
+            .bind(13, u.planner_calls)
+            .bind(14, u.fallbacks)
+            .run_and_reset();
+      }
+    }
+    exec("COMMIT;");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+void ResultsStore::merge_from(const ResultsStore& other) {
+  const std::string theirs = other.settings();
+  if (theirs.empty()) return;  // an empty store adds nothing
+  bind_settings(theirs);
+  {
+    Statement attach(db_, "ATTACH DATABASE ? AS other");
+    attach.bind(1, other.path_.string()).run_and_reset();
+  }
+  try {
+    Statement dup(
+        db_, "SELECT run_id FROM other.runs WHERE run_id IN (SELECT run_id FROM runs) LIMIT 1");
+    if (dup.step()) {
+      throw InputError("run " + dup.text(0) + " of '" + other.path_.string() + "' is already in '" +
+                       path_.string() + "'");
+    }
+    exec("BEGIN IMMEDIATE;");
+    try {
+      exec("INSERT INTO runs SELECT * FROM other.runs; INSERT INTO uavs SELECT * FROM other.uavs;");
+      exec("COMMIT;");
+    } catch (...) {
+      sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+      throw;
+    }
+  } catch (...) {
+    sqlite3_exec(db_, "DETACH DATABASE other;", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec("DETACH DATABASE other;");
+}
+
+void ResultsStore::export_csv(const fs::path& dir) const {
+  const auto dump = [&](const char* sql, const fs::path& file) {
+    Statement q(db_, sql);
+    std::string out;
+    for (int i = 0; i < q.columns(); ++i) out += (i ? "," : "") + q.name(i);
+    out += "\n";
+    while (q.step()) {
+      for (int i = 0; i < q.columns(); ++i) {
+        if (i) out += ',';
+        out += q.cell(i);  // no cell holds a comma, quote or newline (ids are [a-z0-9-])
+      }
+      out += "\n";
+    }
+    write_file_atomically(file, out);
+  };
+  dump("SELECT * FROM runs ORDER BY run_id", dir / "runs.csv");
+  dump("SELECT * FROM uavs ORDER BY run_id, uav_index", dir / "uavs.csv");
+}
+
+}  // namespace uavca

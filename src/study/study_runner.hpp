@@ -1,0 +1,42 @@
+#pragma once
+// Runs a list of study runs on a pool of worker threads. Each run is a pure function of its key
+// and the settings (its scenario is generated from its own seed, its planners are fresh), so the
+// results are the same for any number of workers; only the planning times differ, being wall
+// time. Results reach the caller in batches, on the calling thread, for the store to commit.
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "plan/planner.hpp"
+#include "sim/metrics.hpp"
+#include "study/study_spec.hpp"
+
+namespace uavca {
+
+struct RunRecord {
+  RunKey key;
+  std::uint64_t scenario_seed = 0;
+  RunMetrics metrics;
+};
+
+struct StudyProgress {
+  std::size_t done = 0;
+  std::size_t total = 0;
+  double elapsed_s = 0.0;
+};
+
+struct StudyCallbacks {
+  // Called on the calling thread with finished runs, in no particular order; a batch is the
+  // unit the store commits.
+  std::function<void(std::vector<RunRecord>&&)> on_batch;
+  std::function<void(const StudyProgress&)> on_progress;
+  double batch_period_s = 0.5;
+};
+
+// One factory per planner name, checked before the study starts.
+using PlannerFactories = std::vector<std::pair<std::string, PlannerFactory>>;
+
+void run_study(std::span<const RunKey> runs, const StudySpec& spec, const Preset& preset,
+               const PlannerFactories& planners, int jobs, const StudyCallbacks& callbacks);
+
+}  // namespace uavca

@@ -1,0 +1,49 @@
+#pragma once
+// A study (SPEC 6): a grid of configurations (fields x UAV counts x planners x scenarios). Run
+// keys come in one fixed order, so shards, resumes and exports agree on what "run i" is.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+#include "sim/preset.hpp"
+#include "world/scenario.hpp"
+
+namespace uavca {
+
+struct StudySpec {
+  std::vector<std::string> planners{"none", "astar-conservative", "astar-aggressive"};
+  std::vector<int> uav_counts{2, 4, 8, 16};
+  std::vector<double> fields_m{500.0, 1000.0};
+  int scenarios = 100;
+  std::uint64_t seed = 1;
+  std::string preset = "thesis";
+  std::vector<ParamOverride> overrides;  // --set, as given
+};
+
+struct RunKey {
+  double field_m = 500.0;
+  int uavs = 2;
+  int scenario = 0;
+  std::string planner;
+
+  // e.g. "f0500-n16-s007-astar-conservative": sorts in grid order within a planner.
+  [[nodiscard]] std::string id() const;
+  friend bool operator==(const RunKey&, const RunKey&) = default;
+};
+
+// Every run of the grid in its fixed order: field, UAV count, scenario, planner.
+[[nodiscard]] std::vector<RunKey> enumerate_runs(const StudySpec& spec);
+
+// Shard k of n (1-based k): the runs whose grid index i has i % n == k - 1.
+[[nodiscard]] std::vector<RunKey> shard_of(const std::vector<RunKey>& runs, int k, int n);
+
+// The seed of scenario s (the same for every field, UAV count and planner).
+[[nodiscard]] std::uint64_t scenario_seed(std::uint64_t study_seed, int scenario);
+
+// Scenario s of a field with `uavs` UAVs: the first `uavs` of the largest draw (SPEC 2 nesting).
+[[nodiscard]] Scenario study_scenario(const Preset& preset, double field_m, int uavs,
+                                      std::uint64_t seed);
+
+}  // namespace uavca
