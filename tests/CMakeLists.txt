@@ -39,7 +39,7 @@ uavca_test(uavca_io_test
   DEPS uavca::io uavca::planners)
 
 uavca_test(uavca_e2e_test
-  SOURCES e2e/cli_test.cpp e2e/encounters_test.cpp e2e/bad_input_test.cpp
+  SOURCES e2e/cli_test.cpp e2e/encounters_test.cpp e2e/bad_input_test.cpp e2e/study_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_BINARY="$<TARGET_FILE:uavca>")
 add_dependencies(uavca_e2e_test uavca)

@@ -1,0 +1,157 @@
+// `uavca study`, `merge` and the results store, through the binary: the same results for any
+// number of workers, a study killed with SIGKILL resumes to the uninterrupted result, shards
+// merged equal the whole, and the store refuses what it must.
+#include <signal.h>
+
+#include <chrono>
+#include <thread>
+
+#include "e2e/cli.hpp"
+
+namespace uavca::e2e {
+namespace {
+
+// A CSV without the columns that hold wall time (plan_time_ms_*): everything else in a study
+// is a function of its settings.
+std::string without_timings(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream cs(line);
+    while (std::getline(cs, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  std::vector<bool> keep;
+  for (const auto& name : rows.empty() ? std::vector<std::string>{} : rows.front()) {
+    keep.push_back(name.rfind("plan_time_ms", 0) != 0);
+  }
+  std::string out;
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i < keep.size() && keep[i]) out += r[i] + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+class Study : public CliTest {
+ protected:
+  static constexpr const char* kGrid = " --scenarios 6 --uavs 2,4,8 --fields 500,1000 --no-report";
+
+  CliResult study(const std::string& out, const std::string& extra = "") const {
+    return run(std::string("study") + kGrid + " --out " + quoted(out) + extra);
+  }
+  void expect_same_results(const std::string& a, const std::string& b) const {
+    const std::string runs_a = read_all(fs::path(a) / "runs.csv");
+    ASSERT_FALSE(runs_a.empty());
+    EXPECT_EQ(without_timings(runs_a), without_timings(read_all(fs::path(b) / "runs.csv")));
+    EXPECT_EQ(read_all(fs::path(a) / "uavs.csv"), read_all(fs::path(b) / "uavs.csv"));
+  }
+};
+
+TEST_F(Study, OneAndTwoWorkersGiveTheSameStore) {
+  const CliResult one = study(path("one"), " --jobs 1");
+  ASSERT_EQ(one.status, 0) << one.err;
+  const CliResult two = study(path("two"), " --jobs 2");
+  ASSERT_EQ(two.status, 0) << two.err;
+  expect_same_results(path("one"), path("two"));
+  // 2 fields x 3 UAV counts x 6 scenarios x 3 planners (the baseline none among them).
+  const std::string runs = read_all(fs::path(path("one")) / "runs.csv");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 2 * 3 * 6 * 3);
+  EXPECT_NE(runs.find(",none,"), std::string::npos);
+}
+
+TEST_F(Study, RunningAgainSkipsFinishedRuns) {
+  ASSERT_EQ(study(path("s")).status, 0);
+  const CliResult again = study(path("s"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("108 already in"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("0 to do"), std::string::npos) << again.err;
+}
+
+TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
+  // About 2 s of work on 2 cores, so that a kill after 1 s lands mid-way.
+  const std::string grid = "--scenarios 60 --uavs 16 --fields 500 --no-report --jobs 2";
+  ASSERT_EQ(run("study " + grid + " --out " + quoted(path("whole"))).status, 0);
+
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string out = path("killed");
+    const std::string log = path("io/killed.log");
+    std::freopen(log.c_str(), "w", stderr);
+    ::execl(UAVCA_BINARY, UAVCA_BINARY, "study", "--scenarios", "60", "--uavs", "16", "--fields",
+            "500", "--no-report", "--jobs", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "the study ended before the kill";
+
+  const CliResult resumed = run("study " + grid + " --out " + quoted(path("killed")));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  // It really was interrupted: some runs were stored, not all.
+  EXPECT_EQ(resumed.err.find(" 0 already in"), std::string::npos) << resumed.err;
+  EXPECT_EQ(resumed.err.find(" 180 already in"), std::string::npos) << resumed.err;
+  expect_same_results(path("whole"), path("killed"));
+}
+
+TEST_F(Study, ShardsMergedEqualTheWhole) {
+  ASSERT_EQ(study(path("whole")).status, 0);
+  ASSERT_EQ(study(path("a"), " --shard 1/2").status, 0);
+  ASSERT_EQ(study(path("b"), " --shard 2/2").status, 0);
+  const CliResult merged = run("merge --out " + quoted(path("merged")) + " " + quoted(path("a")) +
+                               " " + quoted(path("b")));
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  expect_same_results(path("whole"), path("merged"));
+}
+
+TEST_F(Study, MergeRefusesDuplicateRunsAndMismatchedSettings) {
+  ASSERT_EQ(study(path("a"), " --shard 1/2").status, 0);
+  ASSERT_EQ(study(path("other"), " --shard 2/2 --seed 7").status, 0);
+  const CliResult dup =
+      run("merge --out " + quoted(path("m1")) + " " + quoted(path("a")) + " " + quoted(path("a")));
+  EXPECT_EQ(dup.status, 2);
+  EXPECT_NE(dup.err.find("already in"), std::string::npos) << dup.err;
+  const CliResult mixed = run("merge --out " + quoted(path("m2")) + " " + quoted(path("a")) + " " +
+                              quoted(path("other")));
+  EXPECT_EQ(mixed.status, 2);
+  EXPECT_NE(mixed.err.find("other settings"), std::string::npos) << mixed.err;
+}
+
+TEST_F(Study, AStoreRefusesOtherSettingsAndAcceptsMoreRuns) {
+  ASSERT_EQ(study(path("s")).status, 0);
+  const CliResult other = study(path("s"), " --seed 2");
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("seed"), std::string::npos) << other.err;
+  const CliResult tuned = study(path("s"), " --set lookahead_s=20");
+  EXPECT_EQ(tuned.status, 2);
+  EXPECT_NE(tuned.err.find("lookahead_s"), std::string::npos) << tuned.err;
+  // A wider grid with the same settings adds its new runs.
+  const CliResult wider = run(
+      "study --scenarios 8 --uavs 2,4,8 --fields 500,1000 --no-report --out " + quoted(path("s")));
+  ASSERT_EQ(wider.status, 0) << wider.err;
+  EXPECT_NE(wider.err.find("108 already in"), std::string::npos) << wider.err;
+  const std::string runs = read_all(fs::path(path("s")) / "runs.csv");
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 2 * 3 * 8 * 3);
+}
+
+TEST_F(Study, BadFlagsExitTwoWithAMessage) {
+  for (const char* flags :
+       {"--uavs 0", "--shard 3/2", "--shard 0/2", "--shard x", "--planners bogus", "--scenarios 0",
+        "--jobs 0", "--fields -5", "--set nonsense=1", "--set lookahead_s=-1"}) {
+    const CliResult r =
+        run(std::string("study --no-report --out ") + quoted(path("bad")) + " " + flags);
+    EXPECT_EQ(r.status, 2) << flags;
+    EXPECT_FALSE(r.err.empty()) << flags;
+  }
+}
+
+}  // namespace
+}  // namespace uavca::e2e
