@@ -1,6 +1,14 @@
 add_executable(uavca main.cpp run_options.cpp cmd_generate.cpp cmd_simulate.cpp cmd_detect.cpp
-               cmd_catalogue.cpp cmd_study.cpp)
+               cmd_catalogue.cpp cmd_study.cpp study_ranks.cpp)
 # `uavca report` runs the figure and report script of the source tree (or $UAVCA_REPORT_SCRIPT).
 target_compile_definitions(uavca PRIVATE
   UAVCA_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/report/make_report.py")
 target_link_libraries(uavca PRIVATE uavca::io uavca::study uavca::planners CLI11::CLI11)
+
+# `mpirun -np K uavca study ...` spreads a study over K processes (Open MPI from Debian).
+option(UAVCA_WITH_MPI "Build uavca study with MPI" OFF)
+if(UAVCA_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_compile_definitions(uavca PRIVATE UAVCA_WITH_MPI)
+  target_link_libraries(uavca PRIVATE MPI::MPI_CXX)
+endif()

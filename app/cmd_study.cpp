@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <thread>
 
 #include "commands.hpp"
@@ -17,6 +19,7 @@
 #include "planners/registry.hpp"
 #include "run_options.hpp"
 #include "study/study_runner.hpp"
+#include "study_ranks.hpp"
 
 namespace uavca::app {
 namespace {
@@ -140,27 +143,81 @@ int run_study_command(StudyOptions& o) {
     runs = shard_of(runs, k, n);
   }
 
-  ResultsStore store(o.out);
+  // Rank 0 (the only rank without MPI) owns the store and decides what is left to run.
+  StudyRanks ranks;
   const std::string settings = settings_json(spec, preset, planner_overrides);
-  store.bind_settings(settings);
-  const auto finished = store.finished_run_ids();
-  std::vector<RunKey> todo;
-  for (const auto& r : runs) {
-    if (!finished.contains(r.id())) todo.push_back(r);
+  std::optional<ResultsStore> store;
+  std::vector<std::uint32_t> todo;
+  bool ok = true;
+  std::string error;
+  if (ranks.coordinator()) {
+    try {
+      store.emplace(o.out);
+      store->bind_settings(settings);
+      const auto finished = store->finished_run_ids();
+      for (std::size_t i = 0; i < runs.size(); ++i) {
+        if (!finished.contains(runs[i].id())) todo.push_back(std::uint32_t(i));
+      }
+    } catch (const InputError& e) {
+      ok = false;
+      error = e.what();
+    }
   }
-  std::fprintf(stderr, "study: %zu runs in the grid, %zu already in %s, %zu to do on %d workers\n",
-               runs.size(), runs.size() - todo.size(), o.out.c_str(), todo.size(), o.jobs);
+  const std::vector<std::uint32_t> share = ranks.deal(todo, ok);
+  if (!ok) {
+    if (ranks.coordinator()) throw InputError(error);
+    return 2;
+  }
+  std::vector<RunKey> mine;
+  for (const std::uint32_t i : share) mine.push_back(runs[i]);
 
-  ProgressPrinter progress(runs.size() - todo.size());
-  StudyCallbacks callbacks;
-  callbacks.on_batch = [&](std::vector<RunRecord>&& batch) { store.add(batch); };
-  callbacks.on_progress = [&](const StudyProgress& p) { progress(p); };
-  run_study(todo, spec, preset, factories, o.jobs, callbacks);
+  if (!ranks.coordinator()) {
+    try {
+      StudyCallbacks callbacks;
+      callbacks.on_batch = [&](std::vector<RunRecord>&& batch) { ranks.send(batch); };
+      run_study(mine, spec, preset, factories, o.jobs, callbacks);
+      ranks.send_done();
+    } catch (...) {
+      ranks.abort_all(1);
+      throw;
+    }
+    return 0;
+  }
 
-  store.export_csv(o.out);
+  std::fprintf(stderr,
+               "study: %zu runs in the grid, %zu already in %s, %zu to do on %d workers%s\n",
+               runs.size(), runs.size() - todo.size(), o.out.c_str(), todo.size(), o.jobs,
+               ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
+  try {
+    ProgressPrinter progress(runs.size() - todo.size());
+    std::size_t stored = 0;
+    const auto started = std::chrono::steady_clock::now();
+    const auto keep = [&](std::vector<RunRecord>&& batch) {
+      store->add(batch);
+      stored += batch.size();
+    };
+    const auto report_progress = [&] {
+      progress({stored, todo.size(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
+    };
+    StudyCallbacks callbacks;
+    callbacks.on_batch = keep;
+    callbacks.on_progress = [&](const StudyProgress&) {
+      ranks.receive(keep, false);
+      report_progress();
+    };
+    run_study(mine, spec, preset, factories, o.jobs, callbacks);
+    ranks.receive(keep, true);
+    if (ranks.size() > 1) report_progress();
+  } catch (...) {
+    ranks.abort_all(1);
+    throw;
+  }
+
+  store->export_csv(o.out);
   write_study_json(o.out, spec, settings);
   std::fprintf(stderr, "study: %zu runs stored in %s/results.sqlite (runs.csv, uavs.csv)\n",
-               store.run_count(), o.out.c_str());
+               store->run_count(), o.out.c_str());
   return o.report ? run_report(o.out) : 0;
 }
 

@@ -11,6 +11,7 @@ packages=(
   libbenchmark-dev                 # benchmarks
   libsqlite3-dev                   # the studies' results store
   python3-matplotlib               # the studies' figures (run by /usr/bin/python3)
+  libopenmpi-dev openmpi-bin       # mpirun -np K uavca study
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -24,5 +25,6 @@ if ((${#missing[@]})); then
 fi
 
 build_type=${UAVCA_BUILD_TYPE:-Release}
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" ${UAVCA_CMAKE_ARGS:-} >/dev/null
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DUAVCA_WITH_MPI=ON \
+  ${UAVCA_CMAKE_ARGS:-} >/dev/null
 cmake --build build --parallel "$(nproc)"

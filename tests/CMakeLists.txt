@@ -43,3 +43,6 @@ uavca_test(uavca_e2e_test
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_BINARY="$<TARGET_FILE:uavca>")
 add_dependencies(uavca_e2e_test uavca)
+if(UAVCA_WITH_MPI)
+  target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -1,6 +1,10 @@
 #include "io/result_json.hpp"
 
 #include <cmath>
+#include <limits>
+#include <optional>
+
+#include "core/error.hpp"
 
 namespace uavca {
 namespace {
@@ -58,6 +62,67 @@ json metrics_to_json(const RunMetrics& m) {
           {"boundary_clamps", m.boundary_clamps},
           {"crash_events", std::move(crashes)},
           {"uavs", std::move(uavs)}};
+}
+
+namespace {
+
+std::optional<double> optional_of(const json& v) {
+  return v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
+}
+
+}  // namespace
+
+RunMetrics metrics_from_json(const json& j) {
+  try {
+    RunMetrics m;
+    m.planner = j.at("planner").get<std::string>();
+    m.crash_rule = j.at("crash_rule").get<std::string>() == "cell" ? CrashRule::kCell : CrashRule::kDistance;
+    m.uav_count = j.at("uavs_total").get<int>();
+    m.crashes = j.at("crashes").get<int>();
+    m.crashed_uavs = j.at("crashed_uavs").get<int>();
+    m.conflicts = j.at("conflicts").get<std::int64_t>();
+    m.survival_rate = j.at("survival_rate").get<double>();
+    m.deviation_ratio_mean = optional_of(j.at("deviation_ratio_mean"));
+    m.deviation_ratio_max = optional_of(j.at("deviation_ratio_max"));
+    m.min_separation_m = j.at("min_separation_m").is_null()
+                             ? std::numeric_limits<double>::infinity()
+                             : j.at("min_separation_m").get<double>();
+    m.missions_completed = j.at("missions_completed").get<int>();
+    m.time_to_complete_s_mean = optional_of(j.at("time_to_complete_s_mean"));
+    m.duration_s = j.at("duration_s").get<double>();
+    m.planner_calls = j.at("planner_calls").get<std::int64_t>();
+    m.plan_time_ms_p50 = j.at("plan_time_ms_p50").get<double>();
+    m.plan_time_ms_p99 = j.at("plan_time_ms_p99").get<double>();
+    m.plan_time_ms_max = j.at("plan_time_ms_max").get<double>();
+    m.nodes_expanded = j.at("nodes_expanded").get<std::int64_t>();
+    m.fallbacks = j.at("fallbacks").get<std::int64_t>();
+    m.boundary_clamps = j.at("boundary_clamps").get<std::int64_t>();
+    for (const auto& c : j.at("crash_events")) {
+      m.crash_events.push_back({c.at("time_s").get<double>(), c.at("uav_a").get<std::string>(),
+                                c.at("uav_b").get<std::string>(),
+                                {c.at("position_m")[0].get<double>(), c.at("position_m")[1].get<double>()},
+                                c.at("distance_m").get<double>()});
+    }
+    for (const auto& u : j.at("uavs")) {
+      UavOutcome o;
+      o.id = u.at("id").get<std::string>();
+      o.crashed = u.at("crashed").get<bool>();
+      o.crash_time_s = optional_of(u.at("crash_time_s"));
+      o.waypoints_reached = u.at("waypoints_reached").get<int>();
+      o.waypoints_total = u.at("waypoints_total").get<int>();
+      o.completed = u.at("completed").get<bool>();
+      o.completion_time_s = optional_of(u.at("completion_time_s"));
+      o.distance_flown_m = u.at("distance_flown_m").get<double>();
+      o.straight_length_m = u.at("straight_length_m").get<double>();
+      o.deviation_ratio = optional_of(u.at("deviation_ratio"));
+      o.planner_calls = u.at("planner_calls").get<std::int64_t>();
+      o.fallbacks = u.at("fallbacks").get<std::int64_t>();
+      m.uavs.push_back(std::move(o));
+    }
+    return m;
+  } catch (const json::exception& e) {
+    throw InputError(std::string("malformed run metrics: ") + e.what());
+  }
 }
 
 }  // namespace uavca

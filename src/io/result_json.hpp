@@ -7,5 +7,7 @@
 namespace uavca {
 
 [[nodiscard]] nlohmann::json metrics_to_json(const RunMetrics& metrics);
+// The inverse of metrics_to_json (for runs shipped between processes); InputError if malformed.
+[[nodiscard]] RunMetrics metrics_from_json(const nlohmann::json& j);
 
 }  // namespace uavca

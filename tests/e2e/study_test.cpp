@@ -142,6 +142,24 @@ TEST_F(Study, AStoreRefusesOtherSettingsAndAcceptsMoreRuns) {
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 2 * 3 * 8 * 3);
 }
 
+TEST_F(Study, MpiRanksGatherIntoOneStoreEqualToOneProcess) {
+#ifndef UAVCA_MPIEXEC
+  GTEST_SKIP() << "built without UAVCA_WITH_MPI";
+#else
+  ASSERT_EQ(study(path("one")).status, 0);
+  // As root Open MPI's launcher wants --allow-run-as-root; two ranks on two cores want
+  // --oversubscribe when a core is busy.
+  const std::string cmd = quoted(UAVCA_MPIEXEC) + " --allow-run-as-root --oversubscribe -np 2 " +
+                          quoted(UAVCA_BINARY) + " study" + kGrid + " --jobs 1 --out " +
+                          quoted(path("mpi")) + " >" + quoted(path("io/mpi.log")) +
+                          " 2>&1 </dev/null";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << read_all(path("io/mpi.log"));
+  EXPECT_NE(read_all(path("io/mpi.log")).find("x 2 ranks"), std::string::npos);
+  expect_same_results(path("one"), path("mpi"));
+#endif
+}
+
 TEST_F(Study, BadFlagsExitTwoWithAMessage) {
   for (const char* flags :
        {"--uavs 0", "--shard 3/2", "--shard 0/2", "--shard x", "--planners bogus", "--scenarios 0",

@@ -1,0 +1,1449 @@
+#!/usr/bin/python3
+"""Figures and report of a uavca study (issue 3, items 7 and 8; thesis chapter 4).
+
+    /usr/bin/python3 report/make_report.py DIR [--claims FILE] [--quiet]
+
+DIR holds what `uavca study` writes: runs.csv, uavs.csv, study.json and optionally traces/*.json.
+The script writes DIR/figures/*.png and *.svg and DIR/report.md (each file written to a
+temporary name first, then renamed into place). Exit status: 0 on success, 2 when DIR, the CSVs
+or study.json are missing or malformed (the message on stderr says which and where), 1 for
+anything else.
+
+--claims names the thesis's reference figures (thesis-figures.json). Without it the script
+looks for $UAVCA_THESIS_FIGURES, then ../shared/reference/thesis-figures.json next to the
+repository, the current directory and DIR; if none exists the report says so and skips the
+comparison.
+
+Only the standard library, numpy and matplotlib (Agg backend) are used. Everything in the
+report is deterministic for a given input (bootstrap resamples use a fixed seed), except that
+the input's planning times are wall-clock measurements.
+"""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+import re
+import sys
+import tempfile
+import time
+import zlib
+
+import numpy as np
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
+
+# --------------------------------------------------------------------------------------------
+# constants: tolerances and statistics (documented in the report)
+
+BOOT_RESAMPLES = 2000
+BOOT_SEED = 20240501          # fixed: the report is the same on every run
+CI_LEVEL = 0.95
+PROB_TOL = 0.05               # probabilities: within 0.05 absolute
+REL_TOL = 0.15                # ratios and continuous values: within 15 % relative
+COUNT_TOL = 1                 # counts of UAVs: within 1 UAV
+BASELINE = "none"
+HEURISTIC_PLANNER = {"conservative": "astar-conservative", "aggressive": "astar-aggressive"}
+
+RUN_COLUMNS = [
+    # name, kind, may be empty
+    ("run_id", "str", False), ("field_m", "float", False), ("uavs", "int", False),
+    ("scenario", "int", False), ("scenario_seed", "str", True), ("planner", "str", False),
+    ("crash_rule", "str", True), ("crashes", "float", True), ("crashed_uavs", "float", True),
+    ("conflicts", "float", True), ("survival_rate", "float", True),
+    ("deviation_ratio_mean", "float", True), ("deviation_ratio_max", "float", True),
+    ("min_separation_m", "float", True), ("missions_completed", "float", True),
+    ("time_to_complete_s_mean", "float", True), ("duration_s", "float", True),
+    ("planner_calls", "float", True), ("plan_time_ms_p50", "float", True),
+    ("plan_time_ms_p99", "float", True), ("plan_time_ms_max", "float", True),
+    ("nodes_expanded", "float", True), ("fallbacks", "float", True),
+    ("boundary_clamps", "float", True),
+]
+UAV_COLUMNS = [
+    ("run_id", "str", False), ("uav_index", "int", False), ("uav_id", "str", True),
+    ("crashed", "bool", False), ("crash_time_s", "float", True),
+    ("waypoints_reached", "float", True), ("waypoints_total", "float", True),
+    ("completed", "bool", False), ("completion_time_s", "float", True),
+    ("distance_flown_m", "float", True), ("straight_length_m", "float", True),
+    ("deviation_ratio", "float", True), ("planner_calls", "float", True),
+    ("fallbacks", "float", True),
+]
+
+# the per-run metrics of the tables: column, label, unit, decimals
+TABLE_METRICS = [
+    ("conflicts", "Conflicts per run", "pair-seconds within 30 m", 1),
+    ("crashed_uavs", "Crashed UAVs per run", "UAVs", 2),
+    ("survival_rate", "Survival rate", "fraction of the UAVs", 3),
+    ("deviation_ratio_mean", "Deviation ratio (mean over the UAVs that completed)", "flown / straight", 3),
+    ("plan_time_ms_p99", "Planning time, 99th percentile of a run's planner calls", "ms", 3),
+]
+METRIC_LABEL = {m[0]: m[1] for m in TABLE_METRICS}
+METRIC_DEC = {m[0]: m[3] for m in TABLE_METRICS}
+
+PLANNER_COLORS = {"none": "#555555", "astar-conservative": "#1f77b4", "astar-aggressive": "#d62728"}
+EXTRA_COLORS = ["#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22"]
+
+
+class InputError(Exception):
+    """Missing or malformed input: exit status 2."""
+
+
+def log(msg):
+    if not QUIET:
+        print(msg, file=sys.stderr)
+
+
+QUIET = False
+
+# --------------------------------------------------------------------------------------------
+# reading the inputs
+
+
+def parse_value(text, kind, nullable, where):
+    text = text.strip()
+    if text == "":
+        if not nullable:
+            raise InputError(f"{where}: empty, but this column must have a value")
+        return None
+    if kind == "str":
+        return text
+    if kind == "bool":
+        low = text.lower()
+        if low in ("1", "true"):
+            return 1.0
+        if low in ("0", "false"):
+            return 0.0
+        raise InputError(f"{where}: {text!r} is not 0 or 1")
+    try:
+        v = float(text)
+    except ValueError:
+        raise InputError(f"{where}: {text!r} is not a number") from None
+    if kind == "int":
+        if not math.isfinite(v) or v != int(v):
+            raise InputError(f"{where}: {text!r} is not an integer")
+        return int(v)
+    if math.isnan(v):
+        return None
+    return v
+
+
+def read_table(path, columns):
+    """Read a CSV into {column: list}; every listed column must be in the header."""
+    if not os.path.isfile(path):
+        raise InputError(f"{path}: no such file")
+    name = os.path.basename(path)
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            try:
+                header = next(reader)
+            except StopIteration:
+                raise InputError(f"{path}: empty file (no header row)") from None
+            header = [h.strip() for h in header]
+            pos = {h: i for i, h in enumerate(header)}
+            missing = [c for c, _, _ in columns if c not in pos]
+            if missing:
+                raise InputError(f"{path}: header lacks column(s) {', '.join(missing)}")
+            out = {c: [] for c, _, _ in columns}
+            spec = [(c, k, n, pos[c]) for c, k, n in columns]
+            width = len(header)
+            for lineno, row in enumerate(reader, start=2):
+                if not row or (len(row) == 1 and row[0].strip() == ""):
+                    continue
+                if len(row) != width:
+                    raise InputError(f"{name} line {lineno}: {len(row)} fields, the header has {width}")
+                for c, k, n, i in spec:
+                    out[c].append(parse_value(row[i], k, n, f"{name} line {lineno}, column {c}"))
+    except UnicodeDecodeError as e:
+        raise InputError(f"{path}: not UTF-8 text ({e})") from None
+    except csv.Error as e:
+        raise InputError(f"{path}: not valid CSV ({e})") from None
+    return out
+
+
+def to_float_array(values):
+    return np.array([np.nan if v is None else float(v) for v in values], dtype=float)
+
+
+class Study:
+    """The runs, the UAV rows and the study's settings, with groupings for the figures."""
+
+    def __init__(self, d):
+        self.dir = d
+        self.warnings = []
+        runs = read_table(os.path.join(d, "runs.csv"), RUN_COLUMNS)
+        if not runs["run_id"]:
+            raise InputError(os.path.join(d, "runs.csv") + ": no runs (only a header)")
+        uavs = read_table(os.path.join(d, "uavs.csv"), UAV_COLUMNS)
+        self.n_runs = len(runs["run_id"])
+        self.n_uav_rows = len(uavs["run_id"])
+
+        seen = {}
+        for i, r in enumerate(runs["run_id"]):
+            if r in seen:
+                raise InputError(f"runs.csv: run_id {r} appears twice (lines {seen[r] + 2} and {i + 2})")
+            seen[r] = i
+        self.run_index = seen
+
+        self.settings = self._read_settings(d)
+
+        self.planner_of = runs["planner"]
+        self.field = to_float_array(runs["field_m"])
+        self.nuav = np.array(runs["uavs"], dtype=int)
+        self.scenario = np.array(runs["scenario"], dtype=int)
+        self.crash_rules = sorted(set(r for r in runs["crash_rule"] if r))
+        self.col = {c: to_float_array(runs[c]) for c, k, _ in RUN_COLUMNS if k == "float"}
+        self.col["uavs"] = self.nuav.astype(float)
+        if (self.nuav < 1).any():
+            raise InputError("runs.csv: a run has fewer than 1 UAV")
+        if not np.isfinite(self.field).all() or (self.field <= 0).any():
+            raise InputError("runs.csv: field_m must be a positive number")
+
+        # survivors in each run (for the worst-run claim)
+        self.col["survivors"] = self.nuav - self.col["crashed_uavs"]
+
+        self.fields = sorted(set(self.field.tolist()))
+        self.counts = sorted(set(self.nuav.tolist()))
+        in_data = set(self.planner_of)
+        order = []
+        if BASELINE in in_data:
+            order.append(BASELINE)
+        for p in self.settings.get("planners") or []:
+            if isinstance(p, str) and p in in_data and p not in order:
+                order.append(p)
+        order += sorted(in_data - set(order))
+        self.planners = order
+        if BASELINE not in in_data:
+            self.warnings.append("The runs hold no baseline (`none`) runs, so no result can be "
+                                 "judged against flying straight (SPEC 6 asks for them).")
+
+        # groups: (field, uavs, planner) -> run indices, in input order
+        groups = {}
+        for i in range(self.n_runs):
+            groups.setdefault((self.field[i], int(self.nuav[i]), self.planner_of[i]), []).append(i)
+        self.groups = {k: np.array(v, dtype=int) for k, v in groups.items()}
+        dup = 0
+        for k, idx in self.groups.items():
+            dup += len(idx) - len(set(self.scenario[idx].tolist()))
+        if dup:
+            self.warnings.append(f"{dup} run(s) repeat a (field, UAVs, planner, scenario) "
+                                 "configuration that another run already has; all are counted.")
+
+        # UAV rows
+        self.uav_run = [self.run_index.get(r, -1) for r in uavs["run_id"]]
+        orphan = sum(1 for i in self.uav_run if i < 0)
+        if orphan:
+            self.warnings.append(f"{orphan} row(s) of uavs.csv name a run_id that runs.csv lacks; they are ignored.")
+        self.uav_run = np.array(self.uav_run, dtype=int)
+        self.uav_dev = to_float_array(uavs["deviation_ratio"])
+        per_run = np.bincount(self.uav_run[self.uav_run >= 0], minlength=self.n_runs)
+        bad = int((per_run != self.nuav).sum())
+        if bad:
+            self.warnings.append(f"{bad} run(s) have a number of rows in uavs.csv different from their `uavs` column.")
+        crashed_rows = np.bincount(self.uav_run[self.uav_run >= 0],
+                                   weights=to_float_array(uavs["crashed"])[self.uav_run >= 0],
+                                   minlength=self.n_runs)
+        known = np.isfinite(self.col["crashed_uavs"]) & (per_run == self.nuav)
+        mism = int((crashed_rows[known] != self.col["crashed_uavs"][known]).sum())
+        if mism:
+            self.warnings.append(f"{mism} run(s): crashed_uavs differs from the number of crashed rows in uavs.csv.")
+
+        # scenarios expected from the settings
+        exp = self.settings.get("scenarios")
+        if isinstance(exp, int):
+            short = [(k, len(v)) for k, v in self.groups.items() if len(v) < exp]
+            if short:
+                self.warnings.append(f"{len(short)} configuration(s) have fewer runs than the study's "
+                                     f"{exp} scenarios (an unfinished study?); their statistics use the runs present.")
+
+    def _read_settings(self, d):
+        path = os.path.join(d, "study.json")
+        if not os.path.exists(path):
+            self.warnings.append("study.json is missing: the configuration below is inferred from the runs.")
+            return {}
+        try:
+            with open(path, encoding="utf-8") as f:
+                s = json.load(f)
+        except (OSError, ValueError) as e:
+            raise InputError(f"{path}: not valid JSON ({e})") from None
+        if not isinstance(s, dict):
+            raise InputError(f"{path}: the top level must be an object")
+        for key in ("planners", "uavs", "fields"):
+            if key in s and not isinstance(s[key], list):
+                raise InputError(f"{path}: `{key}` must be a list")
+        for key in ("overrides", "params"):
+            if key in s and not isinstance(s[key], dict):
+                raise InputError(f"{path}: `{key}` must be an object")
+        return s
+
+    # ---- selections
+
+    def runs(self, field, uavs, planner):
+        return self.groups.get((float(field), int(uavs), planner), np.zeros(0, dtype=int))
+
+    def values(self, metric, field, uavs, planner, drop_nan=True):
+        idx = self.runs(field, uavs, planner)
+        v = self.col[metric][idx]
+        return v[np.isfinite(v)] if drop_nan else v
+
+    def paired(self, metric, field, uavs, pa, pb):
+        """Values of two planners on the scenarios both ran (and both have a value for)."""
+        ia, ib = self.runs(field, uavs, pa), self.runs(field, uavs, pb)
+        ma = {int(self.scenario[i]): self.col[metric][i] for i in ia}
+        mb = {int(self.scenario[i]): self.col[metric][i] for i in ib}
+        common = sorted(s for s in set(ma) & set(mb) if np.isfinite(ma[s]) and np.isfinite(mb[s]))
+        return np.array([ma[s] for s in common]), np.array([mb[s] for s in common])
+
+    def uav_deviation(self, field, uavs, planner):
+        idx = set(self.runs(field, uavs, planner).tolist())
+        if not idx:
+            return np.zeros(0)
+        mask = np.isin(self.uav_run, np.array(sorted(idx)))
+        v = self.uav_dev[mask]
+        return v[np.isfinite(v)]
+
+
+# --------------------------------------------------------------------------------------------
+# statistics
+
+
+def rng_for(key):
+    return np.random.default_rng([BOOT_SEED, zlib.crc32(key.encode())])
+
+
+def bootstrap_mean_ci(x, key):
+    """Percentile bootstrap interval of the mean; the RNG is seeded from a fixed seed and key."""
+    x = np.asarray(x, dtype=float)
+    n = len(x)
+    if n == 0:
+        return (math.nan, math.nan)
+    if n == 1 or np.all(x == x[0]):
+        return (float(x[0]), float(x[0])) if n == 1 else (float(x[0]), float(x[0]))
+    idx = rng_for(key).integers(0, n, size=(BOOT_RESAMPLES, n))
+    means = x[idx].mean(axis=1)
+    a = (1 - CI_LEVEL) / 2 * 100
+    lo, hi = np.percentile(means, [a, 100 - a])
+    return (float(lo), float(hi))
+
+
+def nearest_rank(x, q):
+    """Nearest-rank quantile: the least value v with P(X <= v) >= q (as read off a CDF)."""
+    x = np.sort(np.asarray(x, dtype=float))
+    if len(x) == 0:
+        return math.nan
+    k = max(1, int(math.ceil(q * len(x) - 1e-9)))
+    return float(x[min(k, len(x)) - 1])
+
+
+def mean(x):
+    return float(np.mean(x)) if len(x) else math.nan
+
+
+def fnum(v, dec=3):
+    if v is None or (isinstance(v, float) and not math.isfinite(v)):
+        return "n/a"
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    return f"{v:.{dec}f}"
+
+
+def ffield(f):
+    return f"{int(f)}" if float(f).is_integer() else f"{f:g}"
+
+
+# --------------------------------------------------------------------------------------------
+# output helpers (atomic writes)
+
+
+def atomic_write_text(path, text):
+    d = os.path.dirname(path) or "."
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=d)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def save_figure(fig, figdir, name):
+    for ext in ("png", "svg"):
+        path = os.path.join(figdir, f"{name}.{ext}")
+        fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=f".{ext}.tmp", dir=figdir)
+        os.close(fd)
+        try:
+            if ext == "png":
+                fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
+            else:
+                fig.savefig(tmp, format="svg", metadata={"Date": None, "Creator": None})
+            os.replace(tmp, path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
+    plt.close(fig)
+
+
+# --------------------------------------------------------------------------------------------
+# figures
+
+
+def planner_color(study, p):
+    if p in PLANNER_COLORS:
+        return PLANNER_COLORS[p]
+    extras = [q for q in study.planners if q not in PLANNER_COLORS]
+    return EXTRA_COLORS[extras.index(p) % len(EXTRA_COLORS)]
+
+
+def count_colors(counts):
+    cmap = plt.get_cmap("viridis")
+    if len(counts) == 1:
+        return {counts[0]: cmap(0.3)}
+    return {n: cmap(0.05 + 0.8 * i / (len(counts) - 1)) for i, n in enumerate(counts)}
+
+
+CDF_SPECS = [
+    # metric, file stem, x label, title, thesis figures (for 500 m, 1000 m)
+    ("conflicts", "cdf_conflicts", "conflicts per run (pair-seconds closer than 30 m)",
+     "CDF of conflicts", ("4.1", "4.4")),
+    ("deviation_ratio_mean", "cdf_deviation_ratio", "deviation ratio per run (flown / straight length)",
+     "CDF of the deviation ratio", ("4.2", "4.5")),
+    ("crashed_uavs", "cdf_crashed_uavs", "crashed UAVs per run",
+     "CDF of crashed UAVs", ("4.3", "4.6")),
+]
+
+
+def thesis_fig(study, field, pair):
+    if field == 500:
+        return pair[0]
+    if field == 1000:
+        return pair[1]
+    return None
+
+
+def fig_cdf(study, figdir, metric, stem, xlabel, title, field):
+    planners = study.planners
+    ncol = min(len(planners), 3)
+    nrow = int(math.ceil(len(planners) / ncol))
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 3.7 * nrow + 0.5),
+                             sharex=True, sharey=True, squeeze=False)
+    colors = count_colors(study.counts)
+    allv = study.col[metric][study.field == field]
+    allv = allv[np.isfinite(allv)]
+    if len(allv):
+        lo, hi = float(allv.min()), float(allv.max())
+    else:
+        lo, hi = 0.0, 1.0
+    if metric == "deviation_ratio_mean":
+        lo = min(lo, 1.0)
+    span = hi - lo if hi > lo else 1.0
+    xmin, xmax = lo - 0.03 * span, hi + 0.03 * span
+    for k, p in enumerate(planners):
+        ax = axes[k // ncol][k % ncol]
+        for n in study.counts:
+            v = np.sort(study.values(metric, field, n, p))
+            nall = len(study.runs(field, n, p))
+            if nall == 0:
+                continue
+            if len(v) == 0:
+                ax.plot([], [], color=colors[n], label=f"{n} UAVs (no value in {nall} runs)")
+                continue
+            y = np.arange(1, len(v) + 1) / len(v)
+            xs = np.concatenate([[xmin], v, [xmax]])
+            ys = np.concatenate([[0.0], y, [1.0]])
+            lab = f"{n} UAVs"
+            if len(v) < nall:
+                lab += f" ({len(v)} of {nall} runs)"
+            ax.plot(xs, ys, drawstyle="steps-post", color=colors[n], lw=1.8, label=lab)
+        ax.set_title(p + ("  (baseline: straight flight)" if p == BASELINE else ""), fontsize=10)
+        ax.grid(True, alpha=0.3)
+        ax.set_ylim(-0.02, 1.02)
+        ax.set_xlim(xmin, xmax)
+        if metric in ("conflicts", "crashed_uavs"):
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        if k % ncol == 0:
+            ax.set_ylabel("P(value ≤ x)")
+        if k // ncol == nrow - 1 or k + ncol >= len(planners):
+            ax.set_xlabel(xlabel, fontsize=9)
+            ax.tick_params(labelbottom=True)
+        ax.legend(fontsize=8, loc="lower right")
+    for k in range(len(planners), nrow * ncol):
+        axes[k // ncol][k % ncol].set_visible(False)
+    fig.suptitle(f"{title} per run, {ffield(field)} m × {ffield(field)} m field", fontsize=12)
+    fig.tight_layout()
+    name = f"{stem}_{ffield(field)}m"
+    save_figure(fig, figdir, name)
+    return name
+
+
+VS_SPECS = [
+    ("conflicts", "vs_uavs_conflicts", "conflicts per run", "Conflicts by number of UAVs", "4.7"),
+    ("crashed_uavs", "vs_uavs_crashed_uavs", "crashed UAVs per run", "Crashed UAVs by number of UAVs", "4.8"),
+    ("deviation_ratio_mean", "vs_uavs_deviation_ratio", "deviation ratio per run (flown / straight)",
+     "Deviation ratio by number of UAVs", "4.9"),
+]
+
+
+def fig_vs_uavs(study, figdir, metric, stem, ylabel, title):
+    nf = len(study.fields)
+    fig, axes = plt.subplots(1, nf, figsize=(max(6.5, 5.4 * nf), 4.3), squeeze=False, sharey=True)
+    np_ = len(study.planners)
+    logx = len(study.counts) > 1 and min(study.counts) > 0
+    for j, field in enumerate(study.fields):
+        ax = axes[0][j]
+        for k, p in enumerate(study.planners):
+            xs, ms, los, his = [], [], [], []
+            for n in study.counts:
+                v = study.values(metric, field, n, p)
+                if len(v) == 0:
+                    continue
+                off = (k - (np_ - 1) / 2) * 0.045
+                xs.append(n * 2 ** off if logx else n + off * 4)
+                ms.append(v.mean())
+                los.append(v.min())
+                his.append(v.max())
+            if not xs:
+                continue
+            xs, ms, los, his = map(np.array, (xs, ms, los, his))
+            c = planner_color(study, p)
+            ax.errorbar(xs, ms, yerr=[ms - los, his - ms], color=c, marker="o", ms=5, lw=1.6,
+                        capsize=4, elinewidth=1.0, alpha=0.95,
+                        ls="--" if p == BASELINE else "-", label=p)
+        if logx:
+            ax.set_xscale("log", base=2)
+        ax.set_xticks(study.counts)
+        ax.set_xticklabels([str(n) for n in study.counts])
+        ax.minorticks_off()
+        if metric in ("conflicts", "crashed_uavs"):
+            ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+        ax.set_xlabel("number of UAVs")
+        if j == 0:
+            ax.set_ylabel(ylabel)
+        ax.set_title(f"{ffield(field)} m × {ffield(field)} m field", fontsize=10)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8, loc="upper left")
+    fig.suptitle(f"{title}\n(mean over runs; bars from the least to the largest run)", fontsize=11)
+    fig.tight_layout()
+    save_figure(fig, figdir, stem)
+    return stem
+
+
+def fig_survival(study, figdir):
+    nf = len(study.fields)
+    width_in = max(6.5 if nf == 1 else 5.0, 0.45 * len(study.counts) * len(study.planners) + 1.5)
+    fig, axes = plt.subplots(1, nf, figsize=(width_in * nf, 4.4), squeeze=False, sharey=True)
+    np_ = len(study.planners)
+    width = 0.8 / np_
+    for j, field in enumerate(study.fields):
+        ax = axes[0][j]
+        for k, p in enumerate(study.planners):
+            xs, ms, lo, hi = [], [], [], []
+            for g, n in enumerate(study.counts):
+                v = study.values("survival_rate", field, n, p)
+                if len(v) == 0:
+                    continue
+                m = v.mean()
+                a, b = bootstrap_mean_ci(v, f"survival|{field}|{n}|{p}")
+                xs.append(g + (k - (np_ - 1) / 2) * width)
+                ms.append(m)
+                lo.append(m - a)
+                hi.append(b - m)
+            if not xs:
+                continue
+            c = planner_color(study, p)
+            ax.bar(xs, ms, width=width * 0.92, color=c, alpha=0.85, label=p,
+                   hatch="//" if p == BASELINE else None, edgecolor="white" if p != BASELINE else "#222222",
+                   lw=0.5)
+            ax.errorbar(xs, ms, yerr=[lo, hi], fmt="none", ecolor="black", elinewidth=0.8, capsize=2)
+            for x, m in zip(xs, ms):
+                ax.text(x, 0.02, f"{m:.3f}", rotation=90, ha="center", va="bottom",
+                        fontsize=7, color="white" if m > 0.25 else "black")
+        ax.set_xticks(range(len(study.counts)))
+        ax.set_xticklabels([str(n) for n in study.counts])
+        ax.set_xlabel("number of UAVs")
+        if j == 0:
+            ax.set_ylabel("mean survival rate (surviving / launched UAVs)")
+        ax.set_ylim(0, 1.05)
+        ax.axhline(1.0, color="#999999", lw=0.6)
+        ax.set_title(f"{ffield(field)} m × {ffield(field)} m field", fontsize=10)
+        ax.grid(True, axis="y", alpha=0.3)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(6, np_), fontsize=8, frameon=False)
+    fig.suptitle("Survival rate per planner\n(mean over runs; black bars: 95 % bootstrap interval of the mean)",
+                 fontsize=11)
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    save_figure(fig, figdir, "survival_rate")
+    return "survival_rate"
+
+
+# ---- trajectories (Fig. 4.10)
+
+
+def choose_trace(study):
+    """(path or None, note)."""
+    d = study.dir
+    tdir = os.path.join(d, "traces")
+    found = sorted(glob.glob(os.path.join(tdir, "*.json")))
+    want = study.settings.get("trajectory_trace")
+    note = ""
+    if isinstance(want, str) and want:
+        for cand in (want, os.path.join(d, want), os.path.join(tdir, want)):
+            if os.path.isfile(cand):
+                return cand, ""
+        note = f"study.json names the trace `{want}`, which does not exist; "
+    if found:
+        return found[0], note + ("using the first trace found instead." if note else "")
+    return None, note + f"no trace JSON in `{os.path.relpath(tdir, d)}/`"
+
+
+def load_trace(path):
+    with open(path, encoding="utf-8") as f:
+        t = json.load(f)
+    if not isinstance(t, dict) or t.get("format") != "uavca-trace":
+        raise ValueError("not a uavca trace (key `format` is not `uavca-trace`)")
+    if not isinstance(t.get("version"), int) or t["version"] < 1:
+        raise ValueError("unknown trace version")
+    if not isinstance(t.get("uavs"), list) or not t["uavs"]:
+        raise ValueError("the trace has no UAVs")
+    return t
+
+
+def closest_approach(trace):
+    """(distance, time, id_a, id_b, point) over the sampled positions of airborne pairs."""
+    tick = float(trace.get("tick_s") or 0.1)
+    tracks = []
+    kmax = 0
+    for u in trace["uavs"]:
+        s = u["samples"]
+        k = np.rint(np.asarray(s["t"], dtype=float) / tick).astype(int)
+        tracks.append((k, np.asarray(s["x"], dtype=float), np.asarray(s["y"], dtype=float)))
+        if len(k):
+            kmax = max(kmax, int(k.max()) + 1)
+    n = len(tracks)
+    if n < 2 or kmax == 0:
+        return None
+    X = np.full((n, kmax), np.nan)
+    Y = np.full((n, kmax), np.nan)
+    for i, (k, x, y) in enumerate(tracks):
+        X[i, k] = x
+        Y[i, k] = y
+    best = None
+    for i in range(n - 1):
+        d = np.hypot(X[i + 1:] - X[i], Y[i + 1:] - Y[i])
+        if not np.isfinite(d).any():
+            continue
+        flat = int(np.nanargmin(d))
+        jj, kk = divmod(flat, kmax)
+        dist = float(d[jj, kk])
+        if best is None or dist < best[0]:
+            j = i + 1 + jj
+            pt = ((X[i, kk] + X[j, kk]) / 2, (Y[i, kk] + Y[j, kk]) / 2)
+            best = (dist, kk * tick, trace["uavs"][i]["id"], trace["uavs"][j]["id"], pt)
+    return best
+
+
+def fig_trajectories(trace, figdir, source_name):
+    size = float(trace.get("field", {}).get("size_m") or 0)
+    uavs = trace["uavs"]
+    n = len(uavs)
+    cmap = plt.get_cmap("tab20" if n > 10 else "tab10")
+    fig, ax = plt.subplots(figsize=(8.8, 7.0))
+    if size > 0:
+        ax.plot([0, size, size, 0, 0], [0, 0, size, size, 0], color="black", lw=1)
+    for i, u in enumerate(uavs):
+        c = cmap(i % cmap.N)
+        s = u["samples"]
+        x, y = np.asarray(s["x"], float), np.asarray(s["y"], float)
+        ax.plot(x, y, color=c, lw=1.3, label=str(u["id"]))
+        st = u.get("start") or ([x[0], y[0]] if len(x) else None)
+        if st is not None:
+            ax.plot(st[0], st[1], marker="o", ms=7, color=c, mec="black", mew=0.6, ls="none")
+        wps = np.asarray(u.get("waypoints") or [], float).reshape(-1, 2)
+        if len(wps):
+            ax.plot(wps[:, 0], wps[:, 1], marker="s", ms=5, mfc="none", mec=c, mew=1.2, ls="none")
+            for w, (wx, wy) in enumerate(wps, start=1):
+                ax.annotate(str(w), (wx, wy), xytext=(3, 3), textcoords="offset points",
+                            fontsize=6, color=c)
+        ph = s.get("phase") or []
+        if ph and ph[-1] == "done" and len(x):
+            ax.plot(x[-1], y[-1], marker="^", ms=6, color=c, mec="black", mew=0.5, ls="none")
+    m = trace.get("metrics") or {}
+    events = m.get("crash_events") or []
+    ca = closest_approach(trace)
+    box = dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.8)
+    ca_at_crash = False
+    for e in events:
+        p = e.get("position_m")
+        if not p:
+            continue
+        label = f"crash {e.get('uav_a', '?')}–{e.get('uav_b', '?')}, t = {float(e.get('time_s', math.nan)):.1f} s"
+        if ca is not None and {ca[2], ca[3]} == {e.get("uav_a"), e.get("uav_b")} \
+                and abs(ca[1] - float(e.get("time_s", math.inf))) <= 1.0:
+            label += f"\n= closest approach ({ca[0]:.1f} m)"
+            ca_at_crash = True
+        ax.plot(p[0], p[1], marker="X", ms=15, color="red", mec="black", mew=1.0, ls="none", zorder=5)
+        ax.annotate(label, (p[0], p[1]), xytext=(9, -16), textcoords="offset points", fontsize=7,
+                    color="darkred", zorder=6, bbox=box)
+    if ca is not None:
+        dist, t, a, b, pt = ca
+        ax.plot(pt[0], pt[1], marker="o", ms=18, mfc="none", mec="magenta", mew=2.0, ls="none", zorder=4)
+        if not ca_at_crash:
+            ax.annotate(f"closest approach {a}–{b}\n{dist:.1f} m at t = {t:.1f} s", pt,
+                        xytext=(10, 10), textcoords="offset points", fontsize=7, color="purple",
+                        zorder=6, bbox=box)
+    ax.set_aspect("equal")
+    if size > 0:
+        pad = 0.02 * size
+        ax.set_xlim(-pad, size + pad)
+        ax.set_ylim(-pad, size + pad)
+    ax.set_xlabel("x (m, east)")
+    ax.set_ylabel("y (m, north)")
+    ax.grid(True, alpha=0.25)
+    planner = trace.get("planner", "?")
+    ncr = m.get("crashed_uavs", len(events) * 2 if events else 0)
+    ax.set_title(f"Trajectories of one run: {planner}, {n} UAVs, {ffield(size) if size else '?'} m field, "
+                 f"{len(events)} crash(es), {ncr} UAV(s) lost\n({source_name})", fontsize=10)
+    handles, labels = ax.get_legend_handles_labels()
+    keys = [Line2D([], [], marker="o", color="gray", mec="black", ls="none", label="start"),
+            Line2D([], [], marker="s", mfc="none", mec="gray", ls="none", label="waypoint (order)"),
+            Line2D([], [], marker="^", color="gray", mec="black", ls="none", label="mission done"),
+            Line2D([], [], marker="X", color="red", mec="black", ls="none", ms=10, label="crash"),
+            Line2D([], [], marker="o", mfc="none", mec="magenta", mew=2, ls="none", ms=10,
+                   label="closest approach")]
+    if isinstance(m.get("min_separation_m"), (int, float)):
+        keys.append(Line2D([], [], ls="none", label=f"min separation {m['min_separation_m']:.2f} m"))
+    ax.legend(handles=handles + keys, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0),
+              ncol=1 if n <= 20 else 2, title="UAV", title_fontsize=8)
+    fig.tight_layout()
+    save_figure(fig, figdir, "trajectories")
+    return "trajectories", ca
+
+
+# --------------------------------------------------------------------------------------------
+# thesis statements
+
+
+class Verdict:
+    def __init__(self, status, ours, thesis, baseline="", note="", diff=""):
+        self.status, self.ours, self.thesis, self.baseline, self.note = status, ours, thesis, baseline, note
+        self.diff = diff          # "+0.59", "-61%": how far this study is from the thesis's value
+
+
+def not_eval(reason, thesis=""):
+    return Verdict("not evaluated", "—", thesis, "", reason)
+
+
+def as_list(x):
+    if x is None:
+        return None
+    return list(x) if isinstance(x, (list, tuple)) else [x]
+
+
+def claim_thesis_text(c):
+    if "value" in c:
+        v = c["value"]
+        return f"{c.get('metric', '')} = {v}" + (f" {c['unit']}" if c.get("unit") else "")
+    return f"{c.get('metric', '')}: {c.get('relation', '')}"
+
+
+def metric_column(text):
+    t = text.lower()
+    if "conflict" in t:
+        return "conflicts"
+    if "deviation" in t:
+        return "deviation_ratio_mean"
+    if "surviv" in t:
+        return "survival_rate"
+    if "crash" in t:
+        return "crashed_uavs"
+    return None
+
+
+class Evaluator:
+    def __init__(self, study):
+        self.s = study
+
+    # -- helpers
+    def need(self, field, uavs, planner):
+        if float(field) not in self.s.fields:
+            return f"the study has no {ffield(field)} m runs"
+        if planner not in self.s.planners:
+            return f"the study did not run planner `{planner}`"
+        if int(uavs) not in self.s.counts:
+            return f"the study has no runs with {uavs} UAVs"
+        if len(self.s.runs(field, uavs, planner)) == 0:
+            return f"no runs of `{planner}` with {uavs} UAVs in the {ffield(field)} m field"
+        return None
+
+    def planner(self, heuristic):
+        return HEURISTIC_PLANNER.get(heuristic, f"astar-{heuristic}")
+
+    def heuristics(self, c):
+        if c.get("heuristic"):
+            return [c["heuristic"]]
+        return ["conservative", "aggressive"]
+
+    def check_all(self, c, counts=None, fields=None):
+        fields = fields or [c.get("field_m")]
+        counts = counts or as_list(c.get("uavs")) or self.s.counts
+        for f in fields:
+            for h in self.heuristics(c):
+                for n in counts:
+                    r = self.need(f, n, self.planner(h))
+                    if r:
+                        return r
+        return None
+
+    def baseline_of(self, fn, field, n):
+        if BASELINE in self.s.planners and len(self.s.runs(field, n, BASELINE)):
+            return fn(BASELINE)
+        return ""
+
+    # -- dispatch
+    def evaluate(self, c):
+        thesis = claim_thesis_text(c)
+        cid = c.get("id", "")
+        special = {
+            "conf-500-16-order": self.order_at_threshold,
+            "dev-500-ratio-4-8": self.ratio_of_means,
+            "dev-500-8-max": self.ratio_of_max,
+            "crash-500-small": self.crash_small,
+            "crash-500-order": self.crash_order,
+            "conf-1000-better": self.conflicts_field_better,
+            "crash-1000-order": self.crash_1000_order,
+            "surv-1000": self.survival_above,
+            "surv-500-16-vs-milp": self.vs_milp,
+            "density-limit": self.density,
+        }
+        try:
+            if cid in special:
+                v = special[cid](c)
+            elif "value" in c:
+                v = self.value_claim(c)
+            else:
+                v = not_eval("no mechanical rule for this relation")
+        except Exception as e:  # a rule that cannot run must not stop the report
+            v = not_eval(f"evaluation failed: {e}")
+        v.thesis = v.thesis or thesis
+        return v
+
+    # -- generic value claims
+    def value_claim(self, c):
+        metric = c.get("metric", "")
+        field, h, n, val = c.get("field_m"), c.get("heuristic"), c.get("uavs"), c["value"]
+        m = re.match(r"P\((.+?)\s*<=\s*([\d.]+)\)", metric)
+        q = re.match(r"(.+?),\s*(\d+(?:\.\d+)?)(?:st|nd|rd|th) percentile", metric)
+        if "survivors in the worst run" in metric:
+            return self.worst_survivors(c)
+        if field is None or h is None or n is None or isinstance(n, list):
+            return not_eval("the claim does not name one field, heuristic and UAV count")
+        p = self.planner(h)
+        r = self.need(field, n, p)
+        if r:
+            return not_eval(r)
+        if m:
+            col = metric_column(m.group(1))
+            thr = float(m.group(2))
+            fn = lambda pl: self.s.values(col, field, n, pl)  # noqa: E731
+            ours = float(np.mean(fn(p) <= thr))
+            base = self.baseline_of(lambda pl: fnum(float(np.mean(fn(pl) <= thr)), 2), field, n)
+            ok = abs(ours - val) <= PROB_TOL
+            return Verdict("MATCHES" if ok else "DIFFERS", fnum(ours, 2), "", base,
+                           f"difference {ours - val:+.2f}; fraction of the {len(fn(p))} runs; tolerance ±{PROB_TOL}",
+                           f"{ours - val:+.2f}")
+        if q:
+            col = metric_column(q.group(1))
+            qq = float(q.group(2)) / 100
+            ours = nearest_rank(self.s.values(col, field, n, p), qq)
+            base = self.baseline_of(lambda pl: fnum(nearest_rank(self.s.values(col, field, n, pl), qq), 2), field, n)
+            note = f"nearest-rank quantile over {len(self.s.values(col, field, n, p))} runs; tolerance ±{REL_TOL:.0%} relative"
+            if col == "deviation_ratio_mean":
+                uv = self.s.uav_deviation(field, n, p)
+                note += f"; over the {len(uv)} UAVs instead of the runs: {fnum(nearest_rank(uv, qq), 2)}"
+            return self.rel_verdict(ours, val, base, note)
+        if metric.lower().startswith("max "):
+            col = metric_column(metric)
+            v = self.s.values(col, field, n, p)
+            ours = float(v.max()) if len(v) else math.nan
+            base = self.baseline_of(lambda pl: fnum(float(self.s.values(col, field, n, pl).max()), 2), field, n)
+            note = f"largest per-run value of {len(v)} runs; tolerance ±{REL_TOL:.0%} relative"
+            if col == "deviation_ratio_mean":
+                dm = self.s.values("deviation_ratio_max", field, n, p)
+                if len(dm):
+                    note += f"; largest single UAV's ratio: {fnum(float(dm.max()), 2)}"
+            return self.rel_verdict(ours, val, base, note)
+        return not_eval("no mechanical rule for this metric")
+
+    def rel_verdict(self, ours, val, base, note):
+        if not math.isfinite(ours):
+            return not_eval("no value in the data")
+        rel = (ours - val) / val if val else math.inf
+        ok = abs(rel) <= REL_TOL
+        return Verdict("MATCHES" if ok else "DIFFERS", fnum(ours, 2), "", base,
+                       f"difference {rel:+.0%}; " + note, f"{rel:+.0%}")
+
+    def worst_survivors(self, c):
+        field, n, val = c["field_m"], c["uavs"], c["value"]
+        r = self.check_all(c, [n])
+        if r:
+            return not_eval(r)
+        parts, worst = [], math.inf
+        for h in self.heuristics(c):
+            v = self.s.values("survivors", field, n, self.planner(h))
+            w = float(v.min())
+            worst = min(worst, w)
+            parts.append(f"{h} {int(w)}")
+        base = self.baseline_of(lambda pl: str(int(self.s.values("survivors", field, n, pl).min())), field, n)
+        ok = abs(worst - val) <= COUNT_TOL
+        return Verdict("MATCHES" if ok else "DIFFERS", f"{int(worst)} ({', '.join(parts)})", "", base,
+                       f"difference {worst - val:+.0f}; fewest survivors in any run of either heuristic; "
+                       f"tolerance ±{COUNT_TOL} UAV", f"{worst - val:+.0f} UAVs")
+
+    # -- relation claims
+    def order_at_threshold(self, c):
+        field, n = c["field_m"], c["uavs"]
+        r = self.check_all(c, [n])
+        if r:
+            return not_eval(r)
+        thr = float(re.search(r"at (\d+(?:\.\d+)?)", c.get("relation", "at 200")).group(1))
+        pa = self.planner("aggressive")
+        pc = self.planner("conservative")
+        cdf = lambda pl: float(np.mean(self.s.values("conflicts", field, n, pl) <= thr))  # noqa: E731
+        a, k = cdf(pa), cdf(pc)
+        ma, mc = mean(self.s.values("conflicts", field, n, pa)), mean(self.s.values("conflicts", field, n, pc))
+        ok = a < k
+        base = self.baseline_of(lambda pl: f"P(≤{thr:g}) {cdf(pl):.2f}, mean {mean(self.s.values('conflicts', field, n, pl)):.1f}", field, n)
+        return Verdict("MATCHES" if ok else "DIFFERS",
+                       f"P(≤{thr:g}): aggressive {a:.2f}, conservative {k:.2f}; means {ma:.1f} vs {mc:.1f}",
+                       "", base, "matches if the aggressive CDF at the threshold is below the conservative one "
+                       "(more runs above it)" + self.paired_note("conflicts", field, n, pa, pc))
+
+    def paired_note(self, metric, field, n, pa, pb):
+        a, b = self.s.paired(metric, field, n, pa, pb)
+        if len(a) < 2:
+            return ""
+        lo, hi = bootstrap_mean_ci(a - b, f"pair|{metric}|{field}|{n}|{pa}|{pb}")
+        sig = "excludes 0" if lo > 0 or hi < 0 else "includes 0"
+        return f"; paired mean difference {mean(a - b):+.2f} [{lo:+.2f}, {hi:+.2f}] ({sig})"
+
+    def ratio_of_means(self, c):
+        field = c["field_m"]
+        counts = as_list(c["uavs"])
+        r = self.check_all(c, counts)
+        if r:
+            return not_eval(r)
+        want = float(re.search(r"about ([\d.]+)", c["relation"]).group(1))
+        parts, ok, notes = [], True, []
+        for n in counts:
+            mc = mean(self.s.values("deviation_ratio_mean", field, n, self.planner("conservative")))
+            ma = mean(self.s.values("deviation_ratio_mean", field, n, self.planner("aggressive")))
+            ratio = mc / ma
+            ok &= abs(ratio - want) / want <= REL_TOL
+            parts.append(f"{n} UAVs: {mc:.3f} / {ma:.3f} = {ratio:.2f}")
+            ex = (mc - 1) / (ma - 1) if ma > 1 else math.nan
+            notes.append(f"{n} UAVs {fnum(ex, 2)}")
+        base = self.baseline_of(lambda pl: "; ".join(
+            f"{n}: {mean(self.s.values('deviation_ratio_mean', field, n, pl)):.3f}" for n in counts), field, counts[0])
+        return Verdict("MATCHES" if ok else "DIFFERS", "; ".join(parts), "", base,
+                       f"ratio of the mean per-run deviation ratios (conservative / aggressive) at each UAV count, "
+                       f"tolerance ±{REL_TOL:.0%} relative of {want:g}; ratio of the excess deviations (ratio − 1): "
+                       + ", ".join(notes))
+
+    def ratio_of_max(self, c):
+        field, n = c["field_m"], c["uavs"]
+        r = self.check_all(c, [n])
+        if r:
+            return not_eval(r)
+        want = float(re.search(r"about ([\d.]+)", c["relation"]).group(1))
+        ma = float(self.s.values("deviation_ratio_mean", field, n, self.planner("aggressive")).max())
+        mc = float(self.s.values("deviation_ratio_mean", field, n, self.planner("conservative")).max())
+        ratio = ma / mc
+        ok = abs(ratio - want) / want <= REL_TOL
+        base = self.baseline_of(lambda pl: fnum(float(self.s.values("deviation_ratio_mean", field, n, pl).max()), 2), field, n)
+        return Verdict("MATCHES" if ok else "DIFFERS", f"{ma:.2f} / {mc:.2f} = {ratio:.2f}", "", base,
+                       f"largest per-run deviation ratio, aggressive / conservative; tolerance ±{REL_TOL:.0%} relative of {want:g}")
+
+    def crash_small(self, c):
+        field = c["field_m"]
+        counts = as_list(c["uavs"])
+        r = self.check_all(c, counts)
+        if r:
+            return not_eval(r)
+        lim = float(re.search(r"below (\d+)", c["relation"]).group(1))
+        ok, parts = True, []
+        for h in self.heuristics(c):
+            for n in counts:
+                v = self.s.values("crashed_uavs", field, n, self.planner(h))
+                mx, zero = float(v.max()), float(np.mean(v == 0))
+                ok &= mx < lim and zero > 0.5
+                parts.append(f"{h} {n}: max {int(mx)}, P(0) {zero:.2f}")
+        base = self.baseline_of(lambda pl: "; ".join(
+            f"{n}: max {int(self.s.values('crashed_uavs', field, n, pl).max())}, "
+            f"P(0) {np.mean(self.s.values('crashed_uavs', field, n, pl) == 0):.2f}" for n in counts), field, counts[0])
+        return Verdict("MATCHES" if ok else "DIFFERS", "; ".join(parts), "", base,
+                       f"matches if, for both heuristics and each of {counts} UAVs, every run loses fewer than "
+                       f"{lim:g} UAVs and more than half the runs lose none")
+
+    def similar(self, field, n, pa, pb, metric):
+        a, b = self.s.paired(metric, field, n, pa, pb)
+        ma, mb = mean(self.s.values(metric, field, n, pa)), mean(self.s.values(metric, field, n, pb))
+        rel = abs(ma - mb) / max(abs(ma), abs(mb)) if max(abs(ma), abs(mb)) > 0 else 0.0
+        inc0 = True
+        if len(a) >= 2:
+            lo, hi = bootstrap_mean_ci(a - b, f"pair|{metric}|{field}|{n}|{pa}|{pb}")
+            inc0 = lo <= 0 <= hi
+        return rel <= REL_TOL or inc0, ma, mb
+
+    def crash_order(self, c):
+        field = c["field_m"]
+        pa, pc = self.planner("aggressive"), self.planner("conservative")
+        r = self.check_all(c, self.s.counts)
+        if r:
+            return not_eval(r)
+        above = [n for n in self.s.counts if n > 8]
+        below = [n for n in self.s.counts if n < 8]
+        if not above:
+            return not_eval("the study has no UAV count above 8")
+        ok, parts = True, []
+        for n in above:
+            ma = mean(self.s.values("crashed_uavs", field, n, pa))
+            mc = mean(self.s.values("crashed_uavs", field, n, pc))
+            ok &= ma > mc
+            parts.append(f"{n} UAVs: aggressive {ma:.2f} vs conservative {mc:.2f}")
+        for n in below:
+            sim, ma, mc = self.similar(field, n, pa, pc, "crashed_uavs")
+            ok &= sim
+            parts.append(f"{n} UAVs: {ma:.2f} vs {mc:.2f} ({'similar' if sim else 'not similar'})")
+        base = self.baseline_of(lambda pl: "; ".join(
+            f"{n}: {mean(self.s.values('crashed_uavs', field, n, pl)):.2f}" for n in self.s.counts), field, self.s.counts[0])
+        return Verdict("MATCHES" if ok else "DIFFERS", "; ".join(parts), "", base,
+                       "mean crashed UAVs per run; '>' compares the means; 'similar' means within "
+                       f"{REL_TOL:.0%} relative or a paired 95 % bootstrap interval of the difference that includes 0"
+                       + self.paired_note("crashed_uavs", field, above[-1], pa, pc))
+
+    def conflicts_field_better(self, c):
+        big = c["field_m"]
+        small = [f for f in self.s.fields if f < big]
+        if not small:
+            return not_eval(f"the study has no field smaller than {ffield(big)} m to compare with")
+        small = 500.0 if 500.0 in small else small[-1]
+        r = self.check_all(c, self.s.counts, [big, small])
+        if r:
+            return not_eval(r)
+        ok, parts = True, []
+        top = max(self.s.counts)
+        for h in self.heuristics(c):
+            p = self.planner(h)
+            red = {}
+            for n in self.s.counts:
+                mb = mean(self.s.values("conflicts", big, n, p))
+                ms = mean(self.s.values("conflicts", small, n, p))
+                red[n] = ms - mb
+                ok &= mb < ms or (mb == 0 and ms == 0)
+            ok &= max(red, key=lambda k: red[k]) == top
+            parts.append(f"{h}: " + ", ".join(
+                f"{n}: {mean(self.s.values('conflicts', small, n, p)):.1f} → {mean(self.s.values('conflicts', big, n, p)):.1f}"
+                for n in self.s.counts))
+        base = self.baseline_of(lambda pl: ", ".join(
+            f"{n}: {mean(self.s.values('conflicts', small, n, pl)):.1f} → {mean(self.s.values('conflicts', big, n, pl)):.1f}"
+            for n in self.s.counts), big, top)
+        return Verdict("MATCHES" if ok else "DIFFERS", "; ".join(parts), "", base,
+                       f"mean conflicts, {ffield(small)} m → {ffield(big)} m; matches if the larger field has fewer "
+                       f"at every UAV count for both heuristics and the reduction is largest at {top} UAVs")
+
+    def crash_1000_order(self, c):
+        big = c["field_m"]
+        small = 500.0
+        if 16 not in self.s.counts:
+            return not_eval("the study has no runs with 16 UAVs")
+        r = self.check_all(c, self.s.counts, [big, small])
+        if r:
+            return not_eval(r)
+        ok, parts = True, []
+        for h in self.heuristics(c):
+            p = self.planner(h)
+            mb, ms = mean(self.s.values("crashed_uavs", big, 16, p)), mean(self.s.values("crashed_uavs", small, 16, p))
+            ok &= mb <= 0.5 * ms and ms > 0
+            parts.append(f"{h} 16 UAVs: {ms:.2f} (500 m) → {mb:.2f}")
+        pa, pc = self.planner("aggressive"), self.planner("conservative")
+        tot = lambda pl: float(np.concatenate([self.s.values("crashed_uavs", big, n, pl) for n in self.s.counts]).mean())  # noqa: E731
+        ta, tc = tot(pa), tot(pc)
+        ok &= ta > tc
+        parts.append(f"{ffield(big)} m, all UAV counts: aggressive {ta:.3f} vs conservative {tc:.3f}")
+        base = self.baseline_of(lambda pl: f"16 UAVs: {mean(self.s.values('crashed_uavs', small, 16, pl)):.2f} → "
+                                f"{mean(self.s.values('crashed_uavs', big, 16, pl)):.2f}; all: {tot(pl):.3f}", big, 16)
+        return Verdict("MATCHES" if ok else "DIFFERS", "; ".join(parts), "", base,
+                       "mean crashed UAVs per run; 'far fewer' means at most half the 500 m mean at 16 UAVs; "
+                       "'slightly more' is checked as aggressive > conservative over all the field's runs")
+
+    def survival_above(self, c):
+        field = c["field_m"]
+        thr = float(re.search(r"above ([\d.]+)", c["relation"]).group(1))
+        r = self.check_all(c, self.s.counts)
+        if r:
+            return not_eval(r)
+        ok, parts = True, []
+        for h in self.heuristics(c):
+            vals = [mean(self.s.values("survival_rate", field, n, self.planner(h))) for n in self.s.counts]
+            ok &= all(v > thr for v in vals)
+            parts.append(f"{h}: " + ", ".join(f"{n}: {v:.3f}" for n, v in zip(self.s.counts, vals)))
+        base = self.baseline_of(lambda pl: ", ".join(
+            f"{n}: {mean(self.s.values('survival_rate', field, n, pl)):.3f}" for n in self.s.counts), field, self.s.counts[0])
+        return Verdict("MATCHES" if ok else "DIFFERS", "; ".join(parts), "", base,
+                       f"mean survival rate per UAV count; matches if every one is above {thr:g}")
+
+    def vs_milp(self, c):
+        field, n = c["field_m"], c["uavs"]
+        p = self.planner(c.get("heuristic", "conservative"))
+        found = {k: [q for q in self.s.planners if k in q.lower()] for k in ("milp", "apf", "dsas")}
+        r = self.need(field, n, p)
+        ours = fnum(mean(self.s.values("survival_rate", field, n, p)), 3) if not r else "—"
+        if not found["milp"]:
+            v = not_eval("needs the MILP planner's survival rate (thesis Fig. 4.11, from [17]); this study ran no MILP planner")
+            v.ours = f"conservative {ours}"
+            v.baseline = self.baseline_of(lambda pl: fnum(mean(self.s.values("survival_rate", field, n, pl)), 3), field, n)
+            return v
+        if r:
+            return not_eval(r)
+        sv = {q: mean(self.s.values("survival_rate", field, n, q)) for k in found for q in found[k]}
+        milp = max(found["milp"], key=lambda q: sv[q])
+        mine = mean(self.s.values("survival_rate", field, n, p))
+        others = [q for q in sv]
+        best_is_milp = max(others, key=lambda q: sv[q]) == milp
+        ok = mine > sv[milp] and best_is_milp
+        return Verdict("MATCHES" if ok else "DIFFERS",
+                       f"{p} {mine:.3f}; " + ", ".join(f"{q} {sv[q]:.3f}" for q in others), "", "",
+                       "matches if the conservative planner survives more than MILP and MILP is the best of MILP, APF and DSAS")
+
+    def density(self, c):
+        rows = []
+        pc = self.planner("conservative")
+        if pc not in self.s.planners:
+            return not_eval(f"the study did not run `{pc}`")
+        for f in self.s.fields:
+            for n in self.s.counts:
+                v = self.s.values("survival_rate", f, n, pc)
+                if len(v):
+                    rows.append((n / (f / 1000.0) ** 2, v.mean(), n, f))
+        rows.sort()
+        desc = ", ".join(f"{d:g}/km² ({n} in {ffield(f)} m): {m:.3f}" for d, m, n, f in rows)
+        v = not_eval("the thesis gives no criterion for “reliable”; the conservative planner's mean survival "
+                     "rate by density is listed instead")
+        v.ours = desc
+        return v
+
+
+# --------------------------------------------------------------------------------------------
+# the report
+
+
+def md_table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    for r in rows:
+        out.append("| " + " | ".join(str(x).replace("|", "\\|") for x in r) + " |")
+    return "\n".join(out)
+
+
+def find_claims(arg, d):
+    if arg:
+        return arg
+    here = os.path.dirname(os.path.abspath(__file__))
+    cands = [os.environ.get("UAVCA_THESIS_FIGURES", ""),
+             os.path.join(here, "..", "..", "shared", "reference", "thesis-figures.json"),
+             os.path.join(here, "..", "reference", "thesis-figures.json"),
+             os.path.join(os.getcwd(), "..", "shared", "reference", "thesis-figures.json"),
+             os.path.join(d, "thesis-figures.json")]
+    for c in cands:
+        if c and os.path.isfile(c):
+            return os.path.normpath(c)
+    return None
+
+
+def config_section(study):
+    s = study.settings
+    L = ["## Configuration", ""]
+    expected = None
+    try:
+        expected = len(s["fields"]) * len(s["uavs"]) * len(s["planners"]) * int(s["scenarios"])
+    except (KeyError, TypeError, ValueError):
+        pass
+    rows = [
+        ("seed", s.get("seed", "n/a")),
+        ("preset", s.get("preset", "n/a")),
+        ("planners", ", ".join(f"`{p}`" for p in (s.get("planners") or study.planners))),
+        ("UAV counts", ", ".join(str(n) for n in (s.get("uavs") or study.counts))),
+        ("fields (m)", ", ".join(ffield(f) for f in (s.get("fields") or study.fields))),
+        ("scenarios per configuration", s.get("scenarios", "n/a")),
+        ("overrides (`--set`)", ", ".join(f"`{k}={v}`" for k, v in (s.get("overrides") or {}).items()) or "none"),
+        ("crash rule (from the runs)", ", ".join(study.crash_rules) or "n/a"),
+        ("runs in runs.csv", f"{study.n_runs}" + (f" (the grid has {expected})" if expected else "")),
+        ("UAV rows in uavs.csv", study.n_uav_rows),
+    ]
+    for k in sorted(s):
+        if k not in ("seed", "preset", "planners", "uavs", "fields", "scenarios", "overrides", "params"):
+            rows.append((k, json.dumps(s[k]) if not isinstance(s[k], str) else s[k]))
+    L.append(md_table(["setting", "value"], rows))
+    params = s.get("params") or {}
+    if params:
+        L += ["", "<details><summary>Every parameter as run (" + str(len(params)) + ")</summary>", "",
+              md_table(["parameter", "value"], [(f"`{k}`", v) for k, v in sorted(params.items())]),
+              "", "</details>"]
+    if study.warnings:
+        L += ["", "**Warnings about the input:**", ""] + [f"- {w}" for w in study.warnings]
+    return L
+
+
+def tables_section(study):
+    L = ["## Tables", "",
+         f"Per field, UAV count and planner: the number of runs with a value, mean, median, the "
+         f"{CI_LEVEL:.0%} percentile-bootstrap interval of the mean ({BOOT_RESAMPLES} resamples, "
+         f"fixed seed {BOOT_SEED}), min and max. Deviation ratios count only runs in which some UAV "
+         "completed its mission. Planning times are wall-clock measurements and are the only "
+         "numbers here that change from one identical study to the next.", ""]
+    stats = {}
+    for field in study.fields:
+        L += [f"### {ffield(field)} m × {ffield(field)} m field", ""]
+        for metric, label, unit, dec in TABLE_METRICS:
+            rows = []
+            for n in study.counts:
+                for p in study.planners:
+                    nall = len(study.runs(field, n, p))
+                    if nall == 0:
+                        continue
+                    v = study.values(metric, field, n, p)
+                    lo, hi = bootstrap_mean_ci(v, f"{metric}|{field}|{n}|{p}")
+                    st = dict(n=len(v), mean=mean(v), median=float(np.median(v)) if len(v) else math.nan,
+                              lo=lo, hi=hi, min=float(v.min()) if len(v) else math.nan,
+                              max=float(v.max()) if len(v) else math.nan)
+                    stats[(metric, field, n, p)] = st
+                    rows.append((n, f"`{p}`", f"{st['n']}" + (f" of {nall}" if st['n'] < nall else ""),
+                                 fnum(st["mean"], dec), fnum(st["median"], dec),
+                                 f"[{fnum(lo, dec)}, {fnum(hi, dec)}]", fnum(st["min"], dec), fnum(st["max"], dec)))
+            L += [f"#### {label} ({unit})", "",
+                  md_table(["UAVs", "planner", "runs", "mean", "median", "95 % CI of the mean", "min", "max"], rows), ""]
+    return L, stats
+
+
+def baseline_section(study):
+    """Each planner against `none` on the same scenarios (paired differences)."""
+    L = ["## Planners against the baseline", ""]
+    if BASELINE not in study.planners:
+        return L + ["No `none` runs: nothing to compare with.", ""], []
+    L += ["Paired by scenario: the mean of (planner − `none`) over the scenarios both ran, with "
+          f"its {CI_LEVEL:.0%} bootstrap interval. A planner is marked **worse** when the interval "
+          "of its survival-rate difference lies wholly below 0, **better** when wholly above.", ""]
+    rows, worse = [], []
+    for field in study.fields:
+        for n in study.counts:
+            for p in study.planners:
+                if p == BASELINE:
+                    continue
+                a, b = study.paired("survival_rate", field, n, p, BASELINE)
+                if len(a) == 0:
+                    continue
+                d = a - b
+                lo, hi = bootstrap_mean_ci(d, f"base|surv|{field}|{n}|{p}")
+                ca, cb = study.paired("conflicts", field, n, p, BASELINE)
+                cd = ca - cb
+                clo, chi = bootstrap_mean_ci(cd, f"base|conf|{field}|{n}|{p}")
+                verdict = "**worse**" if hi < 0 else ("**better**" if lo > 0 else "no clear difference")
+                if hi < 0:
+                    worse.append((field, n, p, float(a.mean()), float(b.mean())))
+                rel = f" ({cd.mean() / cb.mean():+.0%})" if len(cb) and cb.mean() > 0 else ""
+                rows.append((ffield(field), n, f"`{p}`", len(d), fnum(float(a.mean()), 3), fnum(float(b.mean()), 3),
+                             f"{d.mean():+.3f} [{lo:+.3f}, {hi:+.3f}]", verdict,
+                             f"{cd.mean():+.1f}{rel} [{clo:+.1f}, {chi:+.1f}]" if len(cd) else "n/a"))
+    L += [md_table(["field (m)", "UAVs", "planner", "scenarios", "survival", "survival of `none`",
+                    "difference [95 % CI]", "survival vs `none`", "conflicts difference [95 % CI]"], rows), ""]
+    return L, worse
+
+
+def claims_section(study, claims_path):
+    L = ["## Thesis statements", ""]
+    if not claims_path:
+        return L + ["The thesis's reference figures (`thesis-figures.json`) were not found "
+                    "(give them with `--claims FILE`), so no statement is compared.", ""], []
+    try:
+        with open(claims_path, encoding="utf-8") as f:
+            ref = json.load(f)
+        claims = ref["claims"]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        return L + [f"The reference file `{claims_path}` could not be read ({e}); no statement is compared.", ""], []
+    L += [f"Each statement of `{os.path.basename(claims_path)}` (the values the thesis's text states; "
+          "its figures are plots) beside what this study measured. Heuristic names map to planners: "
+          + ", ".join(f"{h} → `{p}`" for h, p in HEURISTIC_PLANNER.items()) + ". "
+          "\"Crashes\" are crashed UAVs per run (the thesis removes every UAV of a crash); the "
+          "deviation ratio of a run is the mean over its UAVs that completed.", "",
+          "Rules: probabilities (fraction of runs with value ≤ x) match within "
+          f"±{PROB_TOL} absolute; quantiles, maxima and ratios within ±{REL_TOL:.0%} relative; "
+          f"counts of UAVs within ±{COUNT_TOL}. Quantiles are nearest-rank (the least value v with "
+          "P(X ≤ v) ≥ q, as read off a CDF). An order (A > B) compares means; \"similar\" is "
+          f"within {REL_TOL:.0%} relative or a paired bootstrap interval of the difference that includes 0. "
+          "A statement with no heuristic is checked for both. The column `none` gives the same "
+          "statistic for straight flight.", ""]
+    ev = Evaluator(study)
+    rows, results = [], []
+    for c in claims:
+        v = ev.evaluate(c)
+        conf = []
+        if c.get("field_m") is not None:
+            conf.append(f"{ffield(c['field_m'])} m")
+        if c.get("heuristic"):
+            conf.append(c["heuristic"])
+        if c.get("uavs") is not None:
+            conf.append(f"{', '.join(str(x) for x in as_list(c['uavs']))} UAVs")
+        fig = c.get("figure") or (f"sec. {c['section']}" if c.get("section") else "")
+        status = {"MATCHES": "**MATCHES**", "DIFFERS": "**DIFFERS**"}.get(v.status, v.status)
+        rows.append((f"`{c.get('id', '?')}`", fig, ", ".join(conf) or "—", v.thesis, v.ours,
+                     v.baseline or "—", status, v.note))
+        results.append((c, v))
+    L += [md_table(["id", "fig.", "configuration", "thesis", "this study", "`none`", "verdict", "rule / note"], rows), ""]
+    return L, results
+
+
+def discussion(study, results, worse, stats):
+    L = ["### Discussion", ""]
+    if results:
+        nm = sum(1 for _, v in results if v.status == "MATCHES")
+        nd = sum(1 for _, v in results if v.status == "DIFFERS")
+        nn = len(results) - nm - nd
+        L.append(f"Of the thesis's {len(results)} statements, {nm} match this study, {nd} differ and "
+                 f"{nn} could not be evaluated mechanically.")
+        diffs = [(c, v) for c, v in results if v.status == "DIFFERS"]
+        if diffs:
+            L.append("")
+            L.append("Where they differ:")
+            L.append("")
+            for c, v in diffs:
+                L.append(f"- `{c['id']}` (Fig. {c.get('figure', '?')}): the thesis states {v.thesis}; "
+                         f"this study measures {v.ours}" + (f" (difference {v.diff})" if v.diff else "") + ".")
+        ne = [(c, v) for c, v in results if v.status == "not evaluated"]
+        if ne:
+            L.append("")
+            L.append("Not evaluated: " + "; ".join(f"`{c['id']}` ({v.note})" for c, v in ne) + ".")
+        L.append("")
+    # baseline
+    if BASELINE in study.planners:
+        if worse:
+            L.append("Against straight flight, these planners keep significantly fewer UAVs alive than `none` "
+                     "(paired interval wholly below 0): " + "; ".join(
+                         f"`{p}` with {n} UAVs in {ffield(f)} m ({a:.3f} vs {b:.3f})" for f, n, p, a, b in worse)
+                     + ". Avoidance that does worse than no avoidance is a result, not noise, at this sample size.")
+        else:
+            L.append("No planner keeps significantly fewer UAVs alive than straight flight (`none`) in any "
+                     "configuration of this study.")
+        top_f, top_n = min(study.fields), max(study.counts)
+        base = stats.get(("survival_rate", top_f, top_n, BASELINE))
+        if base:
+            L.append(f"The baseline's own survival rate at the densest configuration ({top_n} UAVs, "
+                     f"{ffield(top_f)} m) is {base['mean']:.3f}, which is the level any avoidance method must beat there.")
+        L.append("")
+    n_per = sorted(set(len(v) for v in study.groups.values()))
+    L.append("Caveats: the thesis's numbers are read from its text about plots of 100 runs per configuration; "
+             f"this study has {', '.join(map(str, n_per))} run(s) per configuration, so a probability "
+             f"carries a sampling error of up to about ±{1.96 * 0.5 / math.sqrt(max(1, min(n_per))):.2f} and "
+             "maxima and 99th percentiles depend on one or two extreme runs. The simulator is not the thesis's: "
+             "kinematics, tick, crash rule and the conflict count follow SPEC and may shift absolute levels "
+             "even where the orderings agree.")
+    return L
+
+
+def build_report(study, figures, trace_info, claims_path):
+    L = ["# uavca study report", "",
+         f"Generated by `report/make_report.py` from `{study.dir}`. The figures "
+         "redraw the thesis's chapter 4 (Fig. 4.1-4.10, 4.13) from this study's runs; every "
+         "figure shows the baseline `none` (straight flight, no avoidance) beside the planners.", ""]
+    L += config_section(study) + [""]
+    L += ["## Figures", ""]
+    for title, name, caption in figures:
+        L += [f"### {title}", "", f"![{caption}](figures/{name}.png)", "",
+              f"*{caption}.* [SVG](figures/{name}.svg)", ""]
+    if trace_info:
+        L += [trace_info, ""]
+    tl, stats = tables_section(study)
+    bl, worse = baseline_section(study)
+    cl, results = claims_section(study, claims_path)
+    L += tl + bl + cl + discussion(study, results, worse, stats) + [""]
+    return "\n".join(L), results
+
+
+def main(argv=None):
+    global QUIET
+    ap = argparse.ArgumentParser(description="Figures and report.md of a uavca study directory.")
+    ap.add_argument("dir", help="study directory with runs.csv, uavs.csv and study.json")
+    ap.add_argument("--claims", help="thesis-figures.json (default: looked for near the repository)")
+    ap.add_argument("--quiet", action="store_true", help="print nothing but errors")
+    a = ap.parse_args(argv)
+    QUIET = a.quiet
+    t0 = time.monotonic()
+    d = a.dir
+    try:
+        if not os.path.isdir(d):
+            raise InputError(f"{d}: no such directory")
+        study = Study(d)
+        if a.claims and not os.path.isfile(a.claims):
+            raise InputError(f"{a.claims}: no such file (--claims)")
+    except InputError as e:
+        print(f"make_report: {e}", file=sys.stderr)
+        return 2
+
+    figdir = os.path.join(d, "figures")
+    os.makedirs(figdir, exist_ok=True)
+    plt.rcParams.update({"svg.hashsalt": "uavca", "font.size": 9, "axes.titlesize": 10})
+
+    figures = []
+    for field in study.fields:
+        for metric, stem, xlabel, title, pair in CDF_SPECS:
+            name = fig_cdf(study, figdir, metric, stem, xlabel, title, field)
+            tf = thesis_fig(study, field, pair)
+            figures.append((f"{title}, {ffield(field)} m field" + (f" (thesis Fig. {tf})" if tf else ""), name,
+                            f"{title} per run, one curve per UAV count, one panel per planner, "
+                            f"{ffield(field)} m field"))
+    for metric, stem, ylabel, title, tf in VS_SPECS:
+        name = fig_vs_uavs(study, figdir, metric, stem, ylabel, title)
+        figures.append((f"{title} (thesis Fig. {tf})", name,
+                        f"{title}: mean per run with min-max bars, every planner, each field"))
+    name = fig_survival(study, figdir)
+    figures.append(("Survival rate (thesis Fig. 4.13)", name,
+                    "Mean survival rate per planner, UAV count and field, with 95 % bootstrap intervals"))
+
+    trace_info = ""
+    path, note = choose_trace(study)
+    if path is None:
+        trace_info = f"Fig. 4.10 (trajectories of one run) is not drawn: {note}."
+    else:
+        try:
+            trace = load_trace(path)
+            rel = os.path.relpath(path, d)
+            name, ca = fig_trajectories(trace, figdir, rel)
+            m = trace.get("metrics") or {}
+            cap = (f"Trajectories of `{rel}` ({trace.get('planner', '?')}, {len(trace['uavs'])} UAVs): paths, "
+                   f"starts, waypoints, {len(m.get('crash_events') or [])} crash(es) (X) and the closest approach")
+            figures.append(("Trajectories of one run (thesis Fig. 4.10)", name, cap))
+            if note:
+                trace_info = f"Note on Fig. 4.10: {note}"
+        except (OSError, ValueError, KeyError, TypeError, IndexError) as e:
+            trace_info = f"Fig. 4.10 (trajectories of one run) is not drawn: `{os.path.relpath(path, d)}` could not be read ({e})."
+
+    claims_path = find_claims(a.claims, d)
+    text, results = build_report(study, figures, trace_info, claims_path)
+    atomic_write_text(os.path.join(d, "report.md"), text)
+    nm = sum(1 for _, v in results if v.status == "MATCHES")
+    nd = sum(1 for _, v in results if v.status == "DIFFERS")
+    log(f"make_report: {len(figures)} figures (PNG and SVG) in {figdir}, report in "
+        f"{os.path.join(d, 'report.md')}; thesis statements: {nm} match, {nd} differ, "
+        f"{len(results) - nm - nd} not evaluated; {time.monotonic() - t0:.1f} s")
+    for w in study.warnings:
+        log(f"make_report: warning: {w}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

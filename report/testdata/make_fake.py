@@ -1,0 +1,200 @@
+#!/usr/bin/python3
+"""Write a synthetic study directory for testing report/make_report.py.
+
+    /usr/bin/python3 report/testdata/make_fake.py OUTDIR [--fields 500,1000] [--uavs 4,16]
+        [--planners none,astar-conservative,astar-aggressive] [--scenarios 5] [--seed 7]
+        [--no-trace]
+
+OUTDIR gets runs.csv, uavs.csv and study.json in the schema the C++ study writes, and (unless
+--no-trace) traces/run-XXXX.json, a small synthetic trace in docs/trace-format.md's format with
+one crash. The numbers are random but shaped like a study's: more UAVs in a smaller field give
+more conflicts and crashes, the baseline `none` flies straight (deviation ratio 1), the
+aggressive planner deviates less but crashes a little more. They mean nothing.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+RUN_COLS = ["run_id", "field_m", "uavs", "scenario", "scenario_seed", "planner", "crash_rule",
+            "crashes", "crashed_uavs", "conflicts", "survival_rate", "deviation_ratio_mean",
+            "deviation_ratio_max", "min_separation_m", "missions_completed",
+            "time_to_complete_s_mean", "duration_s", "planner_calls", "plan_time_ms_p50",
+            "plan_time_ms_p99", "plan_time_ms_max", "nodes_expanded", "fallbacks",
+            "boundary_clamps"]
+UAV_COLS = ["run_id", "uav_index", "uav_id", "crashed", "crash_time_s", "waypoints_reached",
+            "waypoints_total", "completed", "completion_time_s", "distance_flown_m",
+            "straight_length_m", "deviation_ratio", "planner_calls", "fallbacks"]
+
+# planner -> (conflict factor, crash factor, mean excess deviation)
+PROFILE = {"none": (1.0, 1.0, 0.0),
+           "astar-conservative": (0.45, 0.55, 0.30),
+           "astar-aggressive": (0.55, 0.70, 0.18)}
+
+
+def fmt(v):
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return ""
+    if isinstance(v, float):
+        return repr(round(v, 6))
+    return str(v)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("out")
+    ap.add_argument("--fields", default="500,1000")
+    ap.add_argument("--uavs", default="4,16")
+    ap.add_argument("--planners", default="none,astar-conservative,astar-aggressive")
+    ap.add_argument("--scenarios", type=int, default=5)
+    ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--no-trace", action="store_true")
+    a = ap.parse_args()
+    fields = [float(x) for x in a.fields.split(",")]
+    counts = [int(x) for x in a.uavs.split(",")]
+    planners = a.planners.split(",")
+    rng = np.random.default_rng(a.seed)
+    os.makedirs(a.out, exist_ok=True)
+
+    runs, uavrows = [], []
+    run_id = 0
+    for field in fields:
+        for n in counts:
+            for s in range(a.scenarios):
+                # the scenario's own difficulty, shared by every planner (paired design)
+                hard = rng.gamma(2.0, 0.5)
+                for p in planners:
+                    cf, kf, dev = PROFILE.get(p, (0.6, 0.6, 0.25))
+                    run_id += 1
+                    density = n * n * (500.0 / field) ** 2
+                    conflicts = int(rng.poisson(max(0.1, 0.9 * density * hard * cf)))
+                    lam_crash = 0.004 * density * hard * kf
+                    crashed = np.zeros(n, dtype=bool)
+                    pairs = 0
+                    for _ in range(int(rng.poisson(lam_crash))):
+                        alive = np.flatnonzero(~crashed)
+                        if len(alive) < 2:
+                            break
+                        i, j = rng.choice(alive, 2, replace=False)
+                        crashed[i] = crashed[j] = True
+                        pairs += 1
+                    rows, devs, dist_tot = [], [], 0.0
+                    calls_tot = fb_tot = 0
+                    ctimes = []
+                    for u in range(n):
+                        straight = 200.0 + rng.uniform(0, 5)
+                        calls = 0 if p == "none" else int(rng.poisson(10 * hard))
+                        fb = int(rng.binomial(calls, 0.03)) if calls else 0
+                        calls_tot += calls
+                        fb_tot += fb
+                        if crashed[u]:
+                            ct = float(round(rng.uniform(5, 40), 1))
+                            flown = ct * 5.0
+                            rows.append([run_id, u, f"u{u}", 1, ct, int(rng.integers(0, 4)), 4, 0,
+                                         None, flown, straight, None, calls, fb])
+                        else:
+                            ratio = 1.0 + (rng.exponential(dev * hard) if dev else 0.0)
+                            if p == "astar-aggressive" and rng.random() < 0.01:
+                                ratio += rng.uniform(2, 4)        # the odd extreme case
+                            flown = straight * ratio
+                            ct = float(round(flown / 5.0, 1))
+                            ctimes.append(ct)
+                            devs.append(ratio)
+                            rows.append([run_id, u, f"u{u}", 0, None, 4, 4, 1, ct, flown,
+                                         straight, ratio, calls, fb])
+                        dist_tot += flown
+                    uavrows.extend(rows)
+                    ncr = int(crashed.sum())
+                    pt50 = 0.001 if p == "none" else rng.uniform(0.2, 0.6) * n / 4
+                    runs.append([
+                        run_id, field, n, s, 1000 + s, p, "distance", pairs, ncr, conflicts,
+                        (n - ncr) / n,
+                        float(np.mean(devs)) if devs else None,
+                        float(np.max(devs)) if devs else None,
+                        float(rng.uniform(0.5, 4.5) if ncr else rng.uniform(5, 60)),
+                        len(devs), float(np.mean(ctimes)) if ctimes else None,
+                        max(ctimes) if ctimes else 40.0, calls_tot, pt50, pt50 * 4,
+                        pt50 * 6, calls_tot * 300, fb_tot, int(rng.poisson(1))])
+
+    def write_csv(path, cols, rows):
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(cols)
+            for r in rows:
+                w.writerow([fmt(v) for v in r])
+
+    write_csv(os.path.join(a.out, "runs.csv"), RUN_COLS, runs)
+    write_csv(os.path.join(a.out, "uavs.csv"), UAV_COLS, uavrows)
+    study = {"seed": 1, "preset": "thesis", "planners": planners, "uavs": counts,
+             "fields": [int(f) if f.is_integer() else f for f in fields],
+             "scenarios": a.scenarios, "overrides": {},
+             "params": {"lookahead_s": "35", "conflict_distance_m": "30", "tick_s": "0.1",
+                        "speed_mps": "5", "max_turn_rate_dps": "22"}}
+    if not a.no_trace:
+        name = write_trace(a.out, rng, fields[0])
+        study["trajectory_trace"] = name
+    with open(os.path.join(a.out, "study.json"), "w") as f:
+        json.dump(study, f, indent=1)
+    print(f"{a.out}: {len(runs)} runs, {len(uavrows)} UAV rows", file=sys.stderr)
+
+
+def write_trace(out, rng, field):
+    """Five UAVs on straight legs, two of which meet head-on and crash."""
+    tick, speed = 0.1, 5.0
+    uavs, events = [], []
+    starts = [(60, 60), (field - 60, 60), (60, field / 2), (field / 2, field - 80),
+              (field / 2 - 100, field / 2)]
+    for k, st in enumerate(starts):
+        pts = [np.array(st, float)]
+        for _ in range(4):
+            ang = rng.uniform(0, 2 * math.pi)
+            nxt = np.clip(pts[-1] + 50 * np.array([math.cos(ang), math.sin(ang)]), 5, field - 5)
+            pts.append(nxt)
+        if k in (2, 4):     # u4 flies east from x=150, u2 west from x=260: they meet
+            x0, dx = (260.0, -50.0) if k == 2 else (150.0, 50.0)
+            pts = [np.array([x0 + dx * i, field / 2]) for i in range(5)]
+        t, x, y, hd, ph = [0.0], [pts[0][0]], [pts[0][1]], [0.0], ["cruise"]
+        pos = pts[0].copy()
+        for w in pts[1:]:
+            while np.linalg.norm(w - pos) > speed * tick:
+                d = (w - pos) / np.linalg.norm(w - pos)
+                pos = pos + d * speed * tick
+                t.append(round(t[-1] + tick, 1))
+                x.append(round(pos[0], 3))
+                y.append(round(pos[1], 3))
+                hd.append(round(math.degrees(math.atan2(d[0], d[1])) % 360, 3))
+                ph.append("cruise")
+        ph[-1] = "done"
+        uavs.append({"id": f"u{k}", "start": [round(pts[0][0], 3), round(pts[0][1], 3)],
+                     "waypoints": [[round(p[0], 3), round(p[1], 3)] for p in pts[1:]],
+                     "speed_mps": speed, "max_turn_rate_dps": 22,
+                     "samples": {"t": t, "x": x, "y": y, "heading_deg": hd, "phase": ph}})
+    # cut u2 and u4 where they first come within 4 m of each other
+    a, b = uavs[2]["samples"], uavs[4]["samples"]
+    m = min(len(a["t"]), len(b["t"]))
+    d = np.hypot(np.array(a["x"][:m]) - np.array(b["x"][:m]), np.array(a["y"][:m]) - np.array(b["y"][:m]))
+    hit = int(np.flatnonzero(d < 4.0)[0]) if (d < 4.0).any() else int(np.argmin(d))
+    for s in (a, b):
+        for key in s:
+            del s[key][hit + 1:]
+        s["phase"][-1] = "crashed"
+    events.append({"time_s": a["t"][hit], "uav_a": "u2", "uav_b": "u4", "distance_m": float(d[hit]),
+                   "position_m": [(a["x"][hit] + b["x"][hit]) / 2, (a["y"][hit] + b["y"][hit]) / 2]})
+    trace = {"format": "uavca-trace", "version": 1, "planner": "astar-conservative",
+             "preset": "thesis", "tick_s": tick, "field": {"size_m": field, "cell_m": 5},
+             "params": {}, "uavs": uavs, "plans": [],
+             "metrics": {"crash_events": events, "crashes": 1, "crashed_uavs": 2,
+                         "min_separation_m": float(d[hit]), "uavs_total": len(uavs)}}
+    os.makedirs(os.path.join(out, "traces"), exist_ok=True)
+    name = "run-0001.json"
+    with open(os.path.join(out, "traces", name), "w") as f:
+        json.dump(trace, f)
+    return name
+
+
+if __name__ == "__main__":
+    main()
