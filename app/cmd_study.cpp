@@ -16,8 +16,10 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/results_store.hpp"
+#include "io/trace_json.hpp"
 #include "planners/registry.hpp"
 #include "run_options.hpp"
+#include "sim/simulator.hpp"
 #include "study/study_runner.hpp"
 #include "study_ranks.hpp"
 
@@ -90,8 +92,31 @@ class ProgressPrinter {
 
 int run_report(const std::string& dir);
 
-void write_study_json(const std::string& out, const StudySpec& spec, const std::string& settings) {
+// Fig. 4.10: the trajectories of one run. The run is flown again with its trace recorded (runs
+// are deterministic) and written to DIR/traces/; returns its file name inside DIR, or "".
+std::string write_trajectory_trace(const ResultsStore& store, const StudySpec& spec,
+                                   const Preset& preset, const PlannerFactories& factories,
+                                   const std::string& out) {
+  // The first avoiding planner of the study, or the baseline when it is alone.
+  const auto chosen = std::find_if(factories.begin(), factories.end(),
+                                   [](const auto& f) { return f.first != "none"; });
+  const auto& [planner, factory] = chosen != factories.end() ? *chosen : factories.front();
+  const auto key = store.worst_run(planner);
+  if (!key) return "";
+  const Scenario scenario =
+      study_scenario(preset, key->field_m, key->uavs, scenario_seed(spec.seed, key->scenario));
+  const RunOutput run = simulate(scenario, preset, factory, {planner, true});
+  std::filesystem::create_directories(std::filesystem::path(out) / "traces");
+  const std::string name = "traces/" + key->id() + ".json";
+  write_file_atomically(std::filesystem::path(out) / name,
+                        trace_to_json(scenario, preset, run.metrics, *run.trace));
+  return name;
+}
+
+void write_study_json(const std::string& out, const StudySpec& spec, const std::string& settings,
+                      const std::string& trajectory) {
   nlohmann::json doc = nlohmann::json::parse(settings);
+  if (!trajectory.empty()) doc["trajectory_trace"] = trajectory;
   doc["planners"] = spec.planners;
   doc["uavs"] = spec.uav_counts;
   doc["fields"] = spec.fields_m;
@@ -215,7 +240,8 @@ int run_study_command(StudyOptions& o) {
   }
 
   store->export_csv(o.out);
-  write_study_json(o.out, spec, settings);
+  const std::string trajectory = write_trajectory_trace(*store, spec, preset, factories, o.out);
+  write_study_json(o.out, spec, settings, trajectory);
   std::fprintf(stderr, "study: %zu runs stored in %s/results.sqlite (runs.csv, uavs.csv)\n",
                store->run_count(), o.out.c_str());
   return o.report ? run_report(o.out) : 0;

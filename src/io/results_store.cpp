@@ -265,6 +265,17 @@ void ResultsStore::add(std::span<const RunRecord> records) {
   }
 }
 
+std::optional<RunKey> ResultsStore::worst_run(const std::string& planner) const {
+  Statement q(db_,
+              "SELECT field_m, uavs, scenario FROM runs WHERE planner = ?1 AND "
+              "field_m = (SELECT MIN(field_m) FROM runs WHERE planner = ?1) AND "
+              "uavs = (SELECT MAX(uavs) FROM runs WHERE planner = ?1) "
+              "ORDER BY crashed_uavs DESC, conflicts DESC, run_id LIMIT 1");
+  q.bind(1, planner);
+  if (!q.step()) return std::nullopt;
+  return RunKey{std::stod(q.cell(0)), std::stoi(q.cell(1)), std::stoi(q.cell(2)), planner};
+}
+
 void ResultsStore::merge_from(const ResultsStore& other) {
   const std::string theirs = other.settings();
   if (theirs.empty()) return;  // an empty store adds nothing

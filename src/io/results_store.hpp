@@ -5,6 +5,7 @@
 // redoes exactly the missing ones. The settings that give a run its meaning (preset parameters,
 // planner parameters, seed) are stored once; a store refuses runs made with other settings.
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <span>
 #include <string>
@@ -33,6 +34,10 @@ class ResultsStore {
   // Commits the runs and their UAVs in one transaction; a run id already stored is an error.
   void add(std::span<const RunRecord> records);
   [[nodiscard]] std::size_t run_count() const;
+
+  // The stored run of `planner` with the most crashed UAVs (then conflicts) among the largest
+  // UAV count in the smallest field: the kind of failure the thesis shows in Fig. 4.10.
+  [[nodiscard]] std::optional<RunKey> worst_run(const std::string& planner) const;
 
   // Copies every run of `other` in; throws InputError on mismatched settings or a duplicate run.
   void merge_from(const ResultsStore& other);
