@@ -76,7 +76,7 @@ UAV_COLUMNS = [
 
 # the per-run metrics of the tables: column, label, unit, decimals
 TABLE_METRICS = [
-    ("conflicts", "Conflicts per run", "pair-seconds within 30 m", 1),
+    ("conflicts", "Conflicts per run", "pairs closer than {D} m, summed over the {S} s steps", 1),
     ("crashed_uavs", "Crashed UAVs per run", "UAVs", 2),
     ("survival_rate", "Survival rate", "fraction of the UAVs", 3),
     ("deviation_ratio_mean", "Deviation ratio (mean over the UAVs that completed)", "flown / straight", 3),
@@ -323,11 +323,24 @@ def bootstrap_mean_ci(x, key):
     if n == 0:
         return (math.nan, math.nan)
     if n == 1 or np.all(x == x[0]):
-        return (float(x[0]), float(x[0])) if n == 1 else (float(x[0]), float(x[0]))
+        return (float(x[0]), float(x[0]))
     idx = rng_for(key).integers(0, n, size=(BOOT_RESAMPLES, n))
     means = x[idx].mean(axis=1)
     a = (1 - CI_LEVEL) / 2 * 100
     lo, hi = np.percentile(means, [a, 100 - a])
+    return (float(lo), float(hi))
+
+
+def bootstrap_diff_ci(a, b, key):
+    """Percentile bootstrap interval of mean(a) - mean(b), a and b resampled independently."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if len(a) == 0 or len(b) == 0:
+        return (math.nan, math.nan)
+    rng = rng_for(key)
+    da = a[rng.integers(0, len(a), size=(BOOT_RESAMPLES, len(a)))].mean(axis=1)
+    db = b[rng.integers(0, len(b), size=(BOOT_RESAMPLES, len(b)))].mean(axis=1)
+    q = (1 - CI_LEVEL) / 2 * 100
+    lo, hi = np.percentile(da - db, [q, 100 - q])
     return (float(lo), float(hi))
 
 
@@ -411,13 +424,26 @@ def count_colors(counts):
 
 CDF_SPECS = [
     # metric, file stem, x label, title, thesis figures (for 500 m, 1000 m)
-    ("conflicts", "cdf_conflicts", "conflicts per run (pair-seconds closer than 30 m)",
+    ("conflicts", "cdf_conflicts", "conflicts per run (pairs closer than {D} m, summed over {S} s steps)",
      "CDF of conflicts", ("4.1", "4.4")),
     ("deviation_ratio_mean", "cdf_deviation_ratio", "deviation ratio per run (flown / straight length)",
      "CDF of the deviation ratio", ("4.2", "4.5")),
     ("crashed_uavs", "cdf_crashed_uavs", "crashed UAVs per run",
      "CDF of crashed UAVs", ("4.3", "4.6")),
 ]
+
+
+def conflict_distance(study):
+    """The distance under which a pair counts as a conflict, as the study ran it (text)."""
+    return param_text(study, "conflict_distance_m", "30")
+
+
+def param_text(study, name, default):
+    v = (study.settings.get("params") or {}).get(name, default)
+    try:
+        return f"{float(v):g}"
+    except (TypeError, ValueError):
+        return str(v)
 
 
 def thesis_fig(study, field, pair):
@@ -734,6 +760,7 @@ class Verdict:
     def __init__(self, status, ours, thesis, baseline="", note="", diff=""):
         self.status, self.ours, self.thesis, self.baseline, self.note = status, ours, thesis, baseline, note
         self.diff = diff          # "+0.59", "-61%": how far this study is from the thesis's value
+        self.nums = None          # (kind, thesis value, ours, baseline, column) for value claims
 
 
 def not_eval(reason, thesis=""):
@@ -835,6 +862,12 @@ class Evaluator:
         return v
 
     # -- generic value claims
+    def base_num(self, stat, field, n):
+        """stat(planner) for the baseline, or NaN when the study has no baseline runs there."""
+        if BASELINE in self.s.planners and len(self.s.runs(field, n, BASELINE)):
+            return float(stat(BASELINE))
+        return math.nan
+
     def value_claim(self, c):
         metric = c.get("metric", "")
         field, h, n, val = c.get("field_m"), c.get("heuristic"), c.get("uavs"), c["value"]
@@ -851,43 +884,56 @@ class Evaluator:
         if m:
             col = metric_column(m.group(1))
             thr = float(m.group(2))
-            fn = lambda pl: self.s.values(col, field, n, pl)  # noqa: E731
-            ours = float(np.mean(fn(p) <= thr))
-            base = self.baseline_of(lambda pl: fnum(float(np.mean(fn(pl) <= thr)), 2), field, n)
-            ok = abs(ours - val) <= PROB_TOL
-            return Verdict("MATCHES" if ok else "DIFFERS", fnum(ours, 2), "", base,
-                           f"difference {ours - val:+.2f}; fraction of the {len(fn(p))} runs; tolerance ±{PROB_TOL}",
-                           f"{ours - val:+.2f}")
+            stat = lambda pl: float(np.mean(self.s.values(col, field, n, pl) <= thr))  # noqa: E731
+            note = f"fraction of the {len(self.s.values(col, field, n, p))} runs; tolerance ±{PROB_TOL}"
+            return self.num_verdict("prob", stat(p), val, self.base_num(stat, field, n), note, col=col)
         if q:
             col = metric_column(q.group(1))
             qq = float(q.group(2)) / 100
-            ours = nearest_rank(self.s.values(col, field, n, p), qq)
-            base = self.baseline_of(lambda pl: fnum(nearest_rank(self.s.values(col, field, n, pl), qq), 2), field, n)
+            stat = lambda pl: nearest_rank(self.s.values(col, field, n, pl), qq)  # noqa: E731
             note = f"nearest-rank quantile over {len(self.s.values(col, field, n, p))} runs; tolerance ±{REL_TOL:.0%} relative"
             if col == "deviation_ratio_mean":
                 uv = self.s.uav_deviation(field, n, p)
                 note += f"; over the {len(uv)} UAVs instead of the runs: {fnum(nearest_rank(uv, qq), 2)}"
-            return self.rel_verdict(ours, val, base, note)
+            return self.num_verdict("rel", stat(p), val, self.base_num(stat, field, n), note, col=col)
         if metric.lower().startswith("max "):
             col = metric_column(metric)
-            v = self.s.values(col, field, n, p)
-            ours = float(v.max()) if len(v) else math.nan
-            base = self.baseline_of(lambda pl: fnum(float(self.s.values(col, field, n, pl).max()), 2), field, n)
-            note = f"largest per-run value of {len(v)} runs; tolerance ±{REL_TOL:.0%} relative"
+            stat = lambda pl: (float(self.s.values(col, field, n, pl).max())  # noqa: E731
+                               if len(self.s.values(col, field, n, pl)) else math.nan)
+            note = f"largest per-run value of {len(self.s.values(col, field, n, p))} runs; tolerance ±{REL_TOL:.0%} relative"
             if col == "deviation_ratio_mean":
                 dm = self.s.values("deviation_ratio_max", field, n, p)
                 if len(dm):
                     note += f"; largest single UAV's ratio: {fnum(float(dm.max()), 2)}"
-            return self.rel_verdict(ours, val, base, note)
+            return self.num_verdict("rel", stat(p), val, self.base_num(stat, field, n), note, col=col)
         return not_eval("no mechanical rule for this metric")
 
-    def rel_verdict(self, ours, val, base, note):
+    @staticmethod
+    def within(kind, x, val):
+        if kind == "prob":
+            return abs(x - val) <= PROB_TOL
+        if kind == "count":
+            return abs(x - val) <= COUNT_TOL
+        return val != 0 and abs(x - val) / abs(val) <= REL_TOL
+
+    @staticmethod
+    def diff_text(kind, x, val):
+        if kind == "prob":
+            return f"{x - val:+.2f}"
+        if kind == "count":
+            return f"{x - val:+.0f} UAVs"
+        return f"{(x - val) / val:+.0%}" if val else "n/a"
+
+    def num_verdict(self, kind, ours, val, bnum, note, ours_text=None, col=None):
         if not math.isfinite(ours):
             return not_eval("no value in the data")
-        rel = (ours - val) / val if val else math.inf
-        ok = abs(rel) <= REL_TOL
-        return Verdict("MATCHES" if ok else "DIFFERS", fnum(ours, 2), "", base,
-                       f"difference {rel:+.0%}; " + note, f"{rel:+.0%}")
+        ok = self.within(kind, ours, val)
+        d = self.diff_text(kind, ours, val)
+        dec = 0 if kind == "count" else 2
+        v = Verdict("MATCHES" if ok else "DIFFERS", ours_text or fnum(ours, dec), "",
+                    fnum(bnum, dec) if math.isfinite(bnum) else "", f"difference {d}; " + note, d)
+        v.nums = (kind, val, ours, bnum, col)
+        return v
 
     def worst_survivors(self, c):
         field, n, val = c["field_m"], c["uavs"], c["value"]
@@ -895,16 +941,14 @@ class Evaluator:
         if r:
             return not_eval(r)
         parts, worst = [], math.inf
+        stat = lambda pl: float(self.s.values("survivors", field, n, pl).min())  # noqa: E731
         for h in self.heuristics(c):
-            v = self.s.values("survivors", field, n, self.planner(h))
-            w = float(v.min())
+            w = stat(self.planner(h))
             worst = min(worst, w)
             parts.append(f"{h} {int(w)}")
-        base = self.baseline_of(lambda pl: str(int(self.s.values("survivors", field, n, pl).min())), field, n)
-        ok = abs(worst - val) <= COUNT_TOL
-        return Verdict("MATCHES" if ok else "DIFFERS", f"{int(worst)} ({', '.join(parts)})", "", base,
-                       f"difference {worst - val:+.0f}; fewest survivors in any run of either heuristic; "
-                       f"tolerance ±{COUNT_TOL} UAV", f"{worst - val:+.0f} UAVs")
+        return self.num_verdict("count", worst, val, self.base_num(stat, field, n),
+                                f"fewest survivors in any run of either heuristic; tolerance ±{COUNT_TOL} UAV",
+                                f"{int(worst)} ({', '.join(parts)})", col="survivors")
 
     # -- relation claims
     def order_at_threshold(self, c):
@@ -1037,17 +1081,22 @@ class Evaluator:
         r = self.check_all(c, self.s.counts, [big, small])
         if r:
             return not_eval(r)
-        ok, parts = True, []
+        ok, parts, more = True, [], []
         top = max(self.s.counts)
         for h in self.heuristics(c):
             p = self.planner(h)
             red = {}
             for n in self.s.counts:
-                mb = mean(self.s.values("conflicts", big, n, p))
-                ms = mean(self.s.values("conflicts", small, n, p))
+                vb = self.s.values("conflicts", big, n, p)
+                vs = self.s.values("conflicts", small, n, p)
+                mb, ms = mean(vb), mean(vs)
                 red[n] = ms - mb
-                ok &= mb < ms or (mb == 0 and ms == 0)
-            ok &= max(red, key=lambda k: red[k]) == top
+                if mb > ms:
+                    lo, _ = bootstrap_diff_ci(vb, vs, f"fields|conflicts|{big}|{small}|{n}|{p}")
+                    if lo > 0:          # significantly more in the larger field
+                        ok = False
+                    more.append(f"{h} {n} UAVs: {mb:.2f} vs {ms:.2f}" + (" (significant)" if lo > 0 else " (within noise)"))
+            ok &= red[top] > 0 and max(red, key=lambda k: red[k]) == top
             parts.append(f"{h}: " + ", ".join(
                 f"{n}: {mean(self.s.values('conflicts', small, n, p)):.1f} → {mean(self.s.values('conflicts', big, n, p)):.1f}"
                 for n in self.s.counts))
@@ -1055,8 +1104,10 @@ class Evaluator:
             f"{n}: {mean(self.s.values('conflicts', small, n, pl)):.1f} → {mean(self.s.values('conflicts', big, n, pl)):.1f}"
             for n in self.s.counts), big, top)
         return Verdict("MATCHES" if ok else "DIFFERS", "; ".join(parts), "", base,
-                       f"mean conflicts, {ffield(small)} m → {ffield(big)} m; matches if the larger field has fewer "
-                       f"at every UAV count for both heuristics and the reduction is largest at {top} UAVs")
+                       f"mean conflicts, {ffield(small)} m → {ffield(big)} m; matches if, for both heuristics, the "
+                       f"larger field has no significantly more conflicts at any UAV count (95 % bootstrap interval "
+                       f"of the difference), fewer at {top} UAVs, and the reduction is largest at {top} UAVs"
+                       + (f"; more in the larger field: {'; '.join(more)}" if more else ""))
 
     def crash_1000_order(self, c):
         big = c["field_m"]
@@ -1166,6 +1217,18 @@ def find_claims(arg, d):
     return None
 
 
+def setting_text(v):
+    """A study.json value as table text: dicts as `key=value` lists, empty ones as "none"."""
+    if isinstance(v, dict):
+        if not v:
+            return "none"
+        return "; ".join(f"{k}: {setting_text(x)}" if isinstance(x, dict) else f"`{k}={x}`"
+                         for k, x in sorted(v.items()))
+    if isinstance(v, list):
+        return ", ".join(str(x) for x in v)
+    return str(v)
+
+
 def config_section(study):
     s = study.settings
     L = ["## Configuration", ""]
@@ -1188,7 +1251,7 @@ def config_section(study):
     ]
     for k in sorted(s):
         if k not in ("seed", "preset", "planners", "uavs", "fields", "scenarios", "overrides", "params"):
-            rows.append((k, json.dumps(s[k]) if not isinstance(s[k], str) else s[k]))
+            rows.append((k, setting_text(s[k])))
     L.append(md_table(["setting", "value"], rows))
     params = s.get("params") or {}
     if params:
@@ -1226,7 +1289,7 @@ def tables_section(study):
                     rows.append((n, f"`{p}`", f"{st['n']}" + (f" of {nall}" if st['n'] < nall else ""),
                                  fnum(st["mean"], dec), fnum(st["median"], dec),
                                  f"[{fnum(lo, dec)}, {fnum(hi, dec)}]", fnum(st["min"], dec), fnum(st["max"], dec)))
-            L += [f"#### {label} ({unit})", "",
+            L += [f"#### {label} ({unit.format(D=conflict_distance(study), S=param_text(study, 'step_s', '1'))})", "",
                   md_table(["UAVs", "planner", "runs", "mean", "median", "95 % CI of the mean", "min", "max"], rows), ""]
     return L, stats
 
@@ -1235,11 +1298,11 @@ def baseline_section(study):
     """Each planner against `none` on the same scenarios (paired differences)."""
     L = ["## Planners against the baseline", ""]
     if BASELINE not in study.planners:
-        return L + ["No `none` runs: nothing to compare with.", ""], []
+        return L + ["No `none` runs: nothing to compare with.", ""], [], []
     L += ["Paired by scenario: the mean of (planner − `none`) over the scenarios both ran, with "
           f"its {CI_LEVEL:.0%} bootstrap interval. A planner is marked **worse** when the interval "
           "of its survival-rate difference lies wholly below 0, **better** when wholly above.", ""]
-    rows, worse = [], []
+    rows, worse, better = [], [], []
     for field in study.fields:
         for n in study.counts:
             for p in study.planners:
@@ -1256,13 +1319,15 @@ def baseline_section(study):
                 verdict = "**worse**" if hi < 0 else ("**better**" if lo > 0 else "no clear difference")
                 if hi < 0:
                     worse.append((field, n, p, float(a.mean()), float(b.mean())))
+                elif lo > 0:
+                    better.append((field, n, p, float(a.mean()), float(b.mean())))
                 rel = f" ({cd.mean() / cb.mean():+.0%})" if len(cb) and cb.mean() > 0 else ""
                 rows.append((ffield(field), n, f"`{p}`", len(d), fnum(float(a.mean()), 3), fnum(float(b.mean()), 3),
                              f"{d.mean():+.3f} [{lo:+.3f}, {hi:+.3f}]", verdict,
                              f"{cd.mean():+.1f}{rel} [{clo:+.1f}, {chi:+.1f}]" if len(cd) else "n/a"))
     L += [md_table(["field (m)", "UAVs", "planner", "scenarios", "survival", "survival of `none`",
                     "difference [95 % CI]", "survival vs `none`", "conflicts difference [95 % CI]"], rows), ""]
-    return L, worse
+    return L, worse, better
 
 
 def claims_section(study, claims_path):
@@ -1308,7 +1373,7 @@ def claims_section(study, claims_path):
     return L, results
 
 
-def discussion(study, results, worse, stats):
+def discussion(study, results, worse, better, stats):
     L = ["### Discussion", ""]
     if results:
         nm = sum(1 for _, v in results if v.status == "MATCHES")
@@ -1322,8 +1387,19 @@ def discussion(study, results, worse, stats):
             L.append("Where they differ:")
             L.append("")
             for c, v in diffs:
-                L.append(f"- `{c['id']}` (Fig. {c.get('figure', '?')}): the thesis states {v.thesis}; "
-                         f"this study measures {v.ours}" + (f" (difference {v.diff})" if v.diff else "") + ".")
+                line = (f"- `{c['id']}` (Fig. {c.get('figure', '?')}): the thesis states {v.thesis}; "
+                        f"this study measures {v.ours}" + (f" (difference {v.diff})" if v.diff else "") + ".")
+                if v.nums and math.isfinite(v.nums[3]) and v.nums[4] in ("conflicts", "crashed_uavs", "survivors"):
+                    # conflicts and crashes of straight flight measure how dense the scenarios are
+                    kind, val, ours, b, _ = v.nums
+                    bt = fnum(b, 0 if kind == "count" else 2)
+                    if not Evaluator.within(kind, b, val) and (b - val) * (ours - val) > 0:
+                        line += (f" Even straight flight (`none`) gives {bt} here, also beyond the tolerance on "
+                                 "the same side: the difference comes at least partly from the scenarios or the "
+                                 "metric, not from the planner.")
+                    else:
+                        line += f" Straight flight (`none`) gives {bt}."
+                L.append(line)
         ne = [(c, v) for c, v in results if v.status == "not evaluated"]
         if ne:
             L.append("")
@@ -1339,6 +1415,10 @@ def discussion(study, results, worse, stats):
         else:
             L.append("No planner keeps significantly fewer UAVs alive than straight flight (`none`) in any "
                      "configuration of this study.")
+        if better:
+            L.append(f"In {len(better)} configuration(s) a planner keeps significantly more alive: "
+                     + "; ".join(f"`{p}` with {n} UAVs in {ffield(f)} m ({a:.3f} vs {b:.3f})"
+                                 for f, n, p, a, b in better) + ".")
         top_f, top_n = min(study.fields), max(study.counts)
         base = stats.get(("survival_rate", top_f, top_n, BASELINE))
         if base:
@@ -1347,7 +1427,7 @@ def discussion(study, results, worse, stats):
         L.append("")
     n_per = sorted(set(len(v) for v in study.groups.values()))
     L.append("Caveats: the thesis's numbers are read from its text about plots of 100 runs per configuration; "
-             f"this study has {', '.join(map(str, n_per))} run(s) per configuration, so a probability "
+             f"this study has {' to '.join(map(str, sorted({n_per[0], n_per[-1]})))} run(s) per configuration, so a probability "
              f"carries a sampling error of up to about ±{1.96 * 0.5 / math.sqrt(max(1, min(n_per))):.2f} and "
              "maxima and 99th percentiles depend on one or two extreme runs. The simulator is not the thesis's: "
              "kinematics, tick, crash rule and the conflict count follow SPEC and may shift absolute levels "
@@ -1368,9 +1448,9 @@ def build_report(study, figures, trace_info, claims_path):
     if trace_info:
         L += [trace_info, ""]
     tl, stats = tables_section(study)
-    bl, worse = baseline_section(study)
+    bl, worse, better = baseline_section(study)
     cl, results = claims_section(study, claims_path)
-    L += tl + bl + cl + discussion(study, results, worse, stats) + [""]
+    L += tl + bl + cl + discussion(study, results, worse, better, stats) + [""]
     return "\n".join(L), results
 
 
@@ -1401,7 +1481,7 @@ def main(argv=None):
     figures = []
     for field in study.fields:
         for metric, stem, xlabel, title, pair in CDF_SPECS:
-            name = fig_cdf(study, figdir, metric, stem, xlabel, title, field)
+            name = fig_cdf(study, figdir, metric, stem, xlabel.format(D=conflict_distance(study), S=param_text(study, 'step_s', '1')), title, field)
             tf = thesis_fig(study, field, pair)
             figures.append((f"{title}, {ffield(field)} m field" + (f" (thesis Fig. {tf})" if tf else ""), name,
                             f"{title} per run, one curve per UAV count, one panel per planner, "
@@ -1431,6 +1511,14 @@ def main(argv=None):
                 trace_info = f"Note on Fig. 4.10: {note}"
         except (OSError, ValueError, KeyError, TypeError, IndexError) as e:
             trace_info = f"Fig. 4.10 (trajectories of one run) is not drawn: `{os.path.relpath(path, d)}` could not be read ({e})."
+
+    # figures of an earlier report that this one did not draw again (e.g. a field no longer in the runs)
+    made = {n for _, n, _ in figures}
+    for f in sorted(os.listdir(figdir)):
+        stem, ext = os.path.splitext(f)
+        if ext in (".png", ".svg") and stem not in made and re.match(
+                r"^(cdf_(conflicts|deviation_ratio|crashed_uavs)_.+m|vs_uavs_.+|survival_rate|trajectories)$", stem):
+            os.unlink(os.path.join(figdir, f))
 
     claims_path = find_claims(a.claims, d)
     text, results = build_report(study, figures, trace_info, claims_path)

@@ -1,11 +1,9 @@
 #!/usr/bin/env bash
-# The main job, from a fresh machine: set up, then one thesis scenario (16 UAVs in the 500 m
-# field) flown with no avoidance and with both of the thesis's A* heuristics, side by side.
+# The main job, from a fresh machine: set up, then the thesis study (SPEC 6: fields 500 and
+# 1000 m, 2/4/8/16 UAVs, 100 scenarios, both A* heuristics and the baseline none) into results/,
+# with its figures and results/report.md. Run again, it resumes: finished runs are kept.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-mkdir -p results
-uavca=build/app/uavca
-$uavca generate --uavs 16 --field 500 --seed 1 -o results/thesis-16-500.json
-echo "Scenario results/thesis-16-500.json: 16 UAVs, 500 m field, seed 1 (thesis preset)"
-$uavca simulate results/thesis-16-500.json --planner none,astar-conservative,astar-aggressive
+build/app/uavca study --out results
+echo "Report: results/report.md (figures in results/figures/, data in results/runs.csv, uavs.csv)"

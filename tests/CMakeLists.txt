@@ -46,3 +46,8 @@ add_dependencies(uavca_e2e_test uavca)
 if(UAVCA_WITH_MPI)
   target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+
+# The report script on synthetic data: real PNG and SVG figures, a deterministic report.md, and
+# exit status 2 on bad input (Debian's python with python3-matplotlib).
+add_test(NAME report_selftest COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/report/testdata/selftest.py)
+set_tests_properties(report_selftest PROPERTIES TIMEOUT 300)

@@ -160,6 +160,41 @@ TEST_F(Study, MpiRanksGatherIntoOneStoreEqualToOneProcess) {
 #endif
 }
 
+TEST_F(Study, EndsWithFiguresAndAReport) {
+  const CliResult r =
+      run("study --scenarios 4 --uavs 2,8 --fields 500,1000 --out " + quoted(path("s")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path dir = path("s");
+  const std::string report = read_all(dir / "report.md");
+  EXPECT_NE(report.find("Thesis statements"), std::string::npos);
+  int pngs = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "figures")) {
+    const std::string bytes = read_all(entry.path());
+    if (entry.path().extension() == ".png") {
+      ++pngs;
+      EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << entry.path();
+      EXPECT_GT(bytes.size(), 5000u) << entry.path();
+      EXPECT_NE(report.find("figures/" + entry.path().filename().string()), std::string::npos)
+          << entry.path();
+    } else if (entry.path().extension() == ".svg") {
+      EXPECT_NE(bytes.find("<svg"), std::string::npos) << entry.path();
+    }
+  }
+  // The CDFs of 3 metrics for 2 fields, 3 plots against the UAV count, survival, trajectories.
+  EXPECT_EQ(pngs, 11);
+  // `uavca report` redraws from the store alone.
+  fs::remove_all(dir / "figures");
+  const CliResult again = run("report " + quoted(dir.string()));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_TRUE(fs::exists(dir / "figures" / "survival_rate.png"));
+}
+
+TEST_F(Study, ReportOfAMissingFolderExitsTwo) {
+  const CliResult r = run("report " + quoted(path("nothing-here")));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(r.err.empty());
+}
+
 TEST_F(Study, BadFlagsExitTwoWithAMessage) {
   for (const char* flags :
        {"--uavs 0", "--shard 3/2", "--shard 0/2", "--shard x", "--planners bogus", "--scenarios 0",
