@@ -76,7 +76,8 @@ RunMetrics metrics_from_json(const json& j) {
   try {
     RunMetrics m;
     m.planner = j.at("planner").get<std::string>();
-    m.crash_rule = j.at("crash_rule").get<std::string>() == "cell" ? CrashRule::kCell : CrashRule::kDistance;
+    m.crash_rule =
+        j.at("crash_rule").get<std::string>() == "cell" ? CrashRule::kCell : CrashRule::kDistance;
     m.uav_count = j.at("uavs_total").get<int>();
     m.crashes = j.at("crashes").get<int>();
     m.crashed_uavs = j.at("crashed_uavs").get<int>();
@@ -98,10 +99,12 @@ RunMetrics metrics_from_json(const json& j) {
     m.fallbacks = j.at("fallbacks").get<std::int64_t>();
     m.boundary_clamps = j.at("boundary_clamps").get<std::int64_t>();
     for (const auto& c : j.at("crash_events")) {
-      m.crash_events.push_back({c.at("time_s").get<double>(), c.at("uav_a").get<std::string>(),
-                                c.at("uav_b").get<std::string>(),
-                                {c.at("position_m")[0].get<double>(), c.at("position_m")[1].get<double>()},
-                                c.at("distance_m").get<double>()});
+      m.crash_events.push_back(
+          {c.at("time_s").get<double>(),
+           c.at("uav_a").get<std::string>(),
+           c.at("uav_b").get<std::string>(),
+           {c.at("position_m")[0].get<double>(), c.at("position_m")[1].get<double>()},
+           c.at("distance_m").get<double>()});
     }
     for (const auto& u : j.at("uavs")) {
       UavOutcome o;
