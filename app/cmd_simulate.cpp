@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/replay_html.hpp"
 #include "io/result_json.hpp"
 #include "io/scenario_json.hpp"
 #include "io/trace_json.hpp"
@@ -22,6 +23,7 @@ struct SimulateOptions {
   std::vector<std::string> planners{"astar-conservative"};
   bool json = false;
   std::string trace;
+  std::string html;
   RunOptions run;
 };
 
@@ -81,17 +83,22 @@ int run_simulate(const SimulateOptions& o) {
       throw InputError("unknown parameter '" + ov.key +
                        "' (see `uavca params` and `uavca planners`)");
   }
-  if (!o.trace.empty()) {
-    if (runs.size() != 1) throw InputError("--trace takes a run of one planner");
-    check_writable(o.trace);
+  for (const std::string* file : {&o.trace, &o.html}) {
+    if (file->empty()) continue;
+    if (runs.size() != 1) throw InputError("--trace and --html take a run of one planner");
+    check_writable(*file);
   }
+  const bool record = !o.trace.empty() || !o.html.empty();
 
   std::vector<nlohmann::json> results;
   for (const auto& [entry, factory] : runs) {
-    const RunOutput out = simulate(scenario, preset, factory, {entry->name, !o.trace.empty()});
+    const RunOutput out = simulate(scenario, preset, factory, {entry->name, record});
     results.push_back(metrics_to_json(out.metrics));
-    if (out.trace)
-      write_file_atomically(o.trace, trace_to_json(scenario, preset, out.metrics, *out.trace));
+    if (out.trace) {
+      const std::string trace = trace_to_json(scenario, preset, out.metrics, *out.trace);
+      if (!o.trace.empty()) write_file_atomically(o.trace, trace);
+      if (!o.html.empty()) write_file_atomically(o.html, replay_html(trace, o.file));
+    }
   }
   if (o.json) {
     std::cout << (results.size() == 1 ? results.front() : nlohmann::json(results)).dump(2) << "\n";
@@ -115,6 +122,7 @@ void add_simulate(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print one JSON object (an array for several planners)");
   cmd->add_option("--trace", o->trace, "write every UAV's flown trajectory (docs/trace-format.md)");
+  cmd->add_option("--html", o->html, "write the run as a self-contained HTML replay");
   o->run.add_to(*cmd);
   cmd->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
 }

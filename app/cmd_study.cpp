@@ -1,5 +1,4 @@
 // uavca study / merge / report: the thesis's experiment as a command (SPEC 6).
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,6 +13,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "external_script.hpp"
 #include "io/atomic_file.hpp"
 #include "io/results_store.hpp"
 #include "io/trace_json.hpp"
@@ -247,33 +247,8 @@ int run_study_command(StudyOptions& o) {
   return o.report ? run_report(o.out) : 0;
 }
 
-// Runs the report script with Debian's python (`/usr/bin/python3`, where python3-matplotlib
-// is); no shell is involved, so no folder name needs quoting.
 int run_report(const std::string& dir) {
-  const char* script_env = std::getenv("UAVCA_REPORT_SCRIPT");
-  const std::string script = script_env ? script_env : UAVCA_REPORT_SCRIPT;
-  const char* python_env = std::getenv("UAVCA_PYTHON");
-  const std::string python = python_env ? python_env : "/usr/bin/python3";
-  if (::access(script.c_str(), R_OK) != 0)
-    throw InputError("report script '" + script + "' not found");
-  if (::access(python.c_str(), X_OK) != 0) {
-    throw InputError("'" + python + "' not found: the report needs Debian's python3-matplotlib");
-  }
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error("cannot start the report script");
-  if (pid == 0) {
-    ::execl(python.c_str(), python.c_str(), script.c_str(), dir.c_str(),
-            static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return 0;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 2) return 2;
-  std::fprintf(stderr, "uavca: the report script failed\n");
-  return 1;
+  return run_python_script(UAVCA_REPORT_SCRIPT, "UAVCA_REPORT_SCRIPT", {dir});
 }
 
 int run_report_command(const std::string& dir) {

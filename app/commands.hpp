@@ -14,5 +14,6 @@ void add_simulate(CLI::App& app, Action& action);
 void add_detect(CLI::App& app, Action& action);
 void add_catalogue(CLI::App& app, Action& action);  // `planners` and `params`
 void add_study(CLI::App& app, Action& action);      // `study`, `merge` and `report`
+void add_replay(CLI::App& app, Action& action);     // `replay` and `plot-run`
 
 }  // namespace uavca::app

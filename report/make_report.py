@@ -373,13 +373,21 @@ def ffield(f):
 # output helpers (atomic writes)
 
 
+def _publish(tmp, path):
+    """Renames a finished temporary file into place with the permissions a new file gets."""
+    mask = os.umask(0)
+    os.umask(mask)
+    os.chmod(tmp, 0o666 & ~mask)
+    os.replace(tmp, path)
+
+
 def atomic_write_text(path, text):
     d = os.path.dirname(path) or "."
     fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=d)
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
-        os.replace(tmp, path)
+        _publish(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)
@@ -396,7 +404,7 @@ def save_figure(fig, figdir, name):
                 fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
             else:
                 fig.savefig(tmp, format="svg", metadata={"Date": None, "Creator": None})
-            os.replace(tmp, path)
+            _publish(tmp, path)
         except BaseException:
             if os.path.exists(tmp):
                 os.unlink(tmp)

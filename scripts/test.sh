@@ -3,4 +3,17 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+# The browser test of the replay viewer: Debian's Chromium, driven by playwright-core from npm.
+browser_packages=()
+command -v chromium >/dev/null || browser_packages+=(chromium)
+command -v node >/dev/null || browser_packages+=(nodejs)
+command -v npm >/dev/null || browser_packages+=(npm)
+if ((${#browser_packages[@]})); then
+  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${browser_packages[@]}" >/dev/null
+fi
+if [[ ! -d tests/browser/node_modules/playwright-core ]]; then
+  npm ci --prefix tests/browser --no-audit --no-fund >/dev/null
+fi
 ctest --test-dir build --output-on-failure --parallel "$(nproc)"

@@ -40,6 +40,7 @@ uavca_test(uavca_io_test
 
 uavca_test(uavca_e2e_test
   SOURCES e2e/cli_test.cpp e2e/encounters_test.cpp e2e/bad_input_test.cpp e2e/study_test.cpp
+          e2e/replay_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_BINARY="$<TARGET_FILE:uavca>")
 add_dependencies(uavca_e2e_test uavca)
@@ -51,3 +52,10 @@ endif()
 # exit status 2 on bad input (Debian's python with python3-matplotlib).
 add_test(NAME report_selftest COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/report/testdata/selftest.py)
 set_tests_properties(report_selftest PROPERTIES TIMEOUT 300)
+
+# The replay viewer in a real browser (headless Chromium through playwright-core); the
+# screenshots stay in the build folder as artifacts.
+add_test(NAME browser_replay
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_replay.sh $<TARGET_FILE:uavca>
+                 ${CMAKE_BINARY_DIR}/artifacts/browser)
+set_tests_properties(browser_replay PROPERTIES TIMEOUT 180)

@@ -1,0 +1,68 @@
+// `uavca replay`, `simulate --html` and `plot-run` through the binary.
+#include "e2e/cli.hpp"
+
+namespace uavca::e2e {
+namespace {
+
+class Replay : public CliTest {};
+
+constexpr const char* kTricky = R"({"uavs": [
+  {"id": "</script><b>x", "start": [100, 250], "waypoints": [[400, 250]]},
+  {"id": "b", "start": [400, 250], "waypoints": [[100, 250]]}]})";
+
+TEST_F(Replay, TraceBecomesOneSelfContainedPage) {
+  const std::string scenario = write("s.json", kTricky);
+  ASSERT_EQ(
+      run("simulate " + quoted(scenario) + " --planner none --trace " + quoted(path("t.json")))
+          .status,
+      0);
+  const CliResult r = run("replay " + quoted(path("t.json")) + " -o " + quoted(path("r.html")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string html = read_all(path("r.html"));
+  EXPECT_NE(html.find("<script id=\"uavca-trace\" type=\"application/json\">"), std::string::npos);
+  EXPECT_EQ(html.find("/*UAVCA_TRACE*/"), std::string::npos);
+  // A UAV id that would close the data's <script> early has its "<" written "\u003c".
+  EXPECT_EQ(html.find("</script><b>x"), std::string::npos);
+  EXPECT_NE(html.find("\\u003c/script>\\u003cb>x"), std::string::npos);
+  // Nothing is fetched: no external URL in the page.
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("href=\"http"), std::string::npos);
+}
+
+TEST_F(Replay, SimulateWritesTheReplayInOneGo) {
+  const std::string scenario = write("s.json", kTricky);
+  const CliResult r = run("simulate " + quoted(scenario) + " --planner astar-conservative --html " +
+                          quoted(path("r.html")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(read_all(path("r.html")).find("astar-conservative"), std::string::npos);
+}
+
+TEST_F(Replay, ANonTraceIsBadInputAndWritesNothing) {
+  const std::string not_trace = write("x.json", R"({"format": "something-else"})");
+  for (const std::string& input : {not_trace, write("y.json", "not json"), path("missing.json")}) {
+    const CliResult r = run("replay " + quoted(input) + " -o " + quoted(path("r.html")));
+    EXPECT_EQ(r.status, 2) << input;
+    EXPECT_FALSE(r.err.empty()) << input;
+    EXPECT_FALSE(fs::exists(path("r.html"))) << input;
+  }
+}
+
+TEST_F(Replay, PlotRunDrawsAPicture) {
+  const std::string scenario = write("s.json", kTricky);
+  ASSERT_EQ(
+      run("simulate " + quoted(scenario) + " --planner none --trace " + quoted(path("t.json")))
+          .status,
+      0);
+  const CliResult r = run("plot-run " + quoted(path("t.json")) + " -o " + quoted(path("run.png")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string png = read_all(path("run.png"));
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_GT(png.size(), 5000u);
+  const CliResult bad =
+      run("plot-run " + quoted(path("t.json")) + " -o " + quoted(path("run.gif")));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_FALSE(fs::exists(path("run.gif")));
+}
+
+}  // namespace
+}  // namespace uavca::e2e
