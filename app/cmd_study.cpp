@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "external_script.hpp"
 #include "io/atomic_file.hpp"
+#include "io/replay_html.hpp"
 #include "io/results_store.hpp"
 #include "io/trace_json.hpp"
 #include "planners/registry.hpp"
@@ -111,6 +112,39 @@ std::string write_trajectory_trace(const ResultsStore& store, const StudySpec& s
   write_file_atomically(std::filesystem::path(out) / name,
                         trace_to_json(scenario, preset, run.metrics, *run.trace));
   return name;
+}
+
+// Replays of each configuration's worst runs (most crashes, largest deviation) for the report's
+// index.html: each run flown again with its trace (runs are deterministic), written to
+// DIR/replays/, and listed in DIR/replays.json.
+void write_replays(const ResultsStore& store, const StudySpec& spec, const Preset& preset,
+                   const PlannerFactories& factories, const std::string& out) {
+  const std::filesystem::path dir = std::filesystem::path(out) / "replays";
+  std::filesystem::create_directories(dir);
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& notable : store.notable_runs()) {
+    const RunKey& key = notable.key;
+    const auto factory = std::find_if(factories.begin(), factories.end(),
+                                      [&](const auto& f) { return f.first == key.planner; });
+    if (factory == factories.end()) continue;  // a planner of an earlier grid on this DIR
+    const std::string file = "replays/" + key.id() + ".html";
+    if (!std::filesystem::exists(std::filesystem::path(out) / file)) {
+      const Scenario scenario =
+          study_scenario(preset, key.field_m, key.uavs, scenario_seed(spec.seed, key.scenario));
+      const RunOutput run = simulate(scenario, preset, factory->second, {key.planner, true});
+      write_file_atomically(
+          std::filesystem::path(out) / file,
+          replay_html(trace_to_json(scenario, preset, run.metrics, *run.trace), key.id()));
+    }
+    list.push_back({{"run_id", key.id()},
+                    {"field_m", key.field_m},
+                    {"uavs", key.uavs},
+                    {"planner", key.planner},
+                    {"scenario", key.scenario},
+                    {"why", notable.why},
+                    {"file", file}});
+  }
+  write_file_atomically(std::filesystem::path(out) / "replays.json", list.dump(2) + "\n");
 }
 
 void write_study_json(const std::string& out, const StudySpec& spec, const std::string& settings,
@@ -242,6 +276,7 @@ int run_study_command(StudyOptions& o) {
   store->export_csv(o.out);
   const std::string trajectory = write_trajectory_trace(*store, spec, preset, factories, o.out);
   write_study_json(o.out, spec, settings, trajectory);
+  write_replays(*store, spec, preset, factories, o.out);
   std::fprintf(stderr, "study: %zu runs stored in %s/results.sqlite (runs.csv, uavs.csv)\n",
                store->run_count(), o.out.c_str());
   return o.report ? run_report(o.out) : 0;

@@ -1462,6 +1462,54 @@ def build_report(study, figures, trace_info, claims_path):
     return "\n".join(L), results
 
 
+def build_index(d, figures, results):
+    """DIR/index.html: the figures, and links to replays of each configuration's worst runs
+    (DIR/replays.json, written by `uavca study`). Plain HTML, relative links, no script."""
+    import html as H
+    replays = []
+    path = os.path.join(d, "replays.json")
+    if os.path.isfile(path):
+        try:
+            with open(path, encoding="utf-8") as f:
+                replays = json.load(f)
+        except (OSError, ValueError):
+            replays = []
+    nm = sum(1 for _, v in results if v.status == "MATCHES")
+    nd = sum(1 for _, v in results if v.status == "DIFFERS")
+    out = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">',
+           "<title>uavca study</title>",
+           "<style>body{font-family:system-ui,sans-serif;margin:24px;color:#1c2430;background:#f7f8fa}"
+           "h1{font-size:22px}h2{font-size:17px;margin-top:28px}table{border-collapse:collapse}"
+           "td,th{border:1px solid #dbe1e8;padding:4px 10px;font-size:13px;text-align:left}"
+           "th{background:#eef1f5}figure{margin:16px 0}img{max-width:100%;border:1px solid #dbe1e8;"
+           "background:white}figcaption{font-size:13px;color:#66707f}</style></head><body>",
+           "<h1>uavca study</h1>",
+           f'<p><a href="report.md">report.md</a>: the tables and the thesis\'s statements '
+           f"({nm} match, {nd} differ). Data: <a href=\"runs.csv\">runs.csv</a>, "
+           f'<a href="uavs.csv">uavs.csv</a>.</p>']
+    out.append("<h2>Replays of the worst runs</h2>")
+    if replays:
+        out.append('<table id="replays"><tr><th>field</th><th>UAVs</th><th>planner</th>'
+                   "<th>scenario</th><th>why</th><th>replay</th></tr>")
+        for r in replays:
+            out.append("<tr><td>{} m</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                       '<td><a class="replay" href="{}">{}</a></td></tr>'.format(
+                           H.escape(ffield(r.get("field_m", 0))), H.escape(str(r.get("uavs", ""))),
+                           H.escape(str(r.get("planner", ""))), H.escape(str(r.get("scenario", ""))),
+                           H.escape(str(r.get("why", ""))), H.escape(str(r.get("file", ""))),
+                           H.escape(str(r.get("run_id", "")))))
+        out.append("</table>")
+    else:
+        out.append("<p>No replays: this folder has no replays.json (a merged store has none; "
+                   "<code>uavca simulate ... --html</code> writes one for any run).</p>")
+    out.append("<h2>Figures</h2>")
+    for title, name, caption in figures:
+        out.append(f'<figure><img src="figures/{H.escape(name)}.png" alt="{H.escape(title)}">'
+                   f"<figcaption>{H.escape(title)}: {H.escape(caption)}</figcaption></figure>")
+    out.append("</body></html>")
+    atomic_write_text(os.path.join(d, "index.html"), "\n".join(out) + "\n")
+
+
 def main(argv=None):
     global QUIET
     ap = argparse.ArgumentParser(description="Figures and report.md of a uavca study directory.")
@@ -1531,6 +1579,7 @@ def main(argv=None):
     claims_path = find_claims(a.claims, d)
     text, results = build_report(study, figures, trace_info, claims_path)
     atomic_write_text(os.path.join(d, "report.md"), text)
+    build_index(d, figures, results)
     nm = sum(1 for _, v in results if v.status == "MATCHES")
     nd = sum(1 for _, v in results if v.status == "DIFFERS")
     log(f"make_report: {len(figures)} figures (PNG and SVG) in {figdir}, report in "

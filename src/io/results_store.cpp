@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -274,6 +275,29 @@ std::optional<RunKey> ResultsStore::worst_run(const std::string& planner) const 
   q.bind(1, planner);
   if (!q.step()) return std::nullopt;
   return RunKey{std::stod(q.cell(0)), std::stoi(q.cell(1)), std::stoi(q.cell(2)), planner};
+}
+
+std::vector<ResultsStore::NotableRun> ResultsStore::notable_runs() const {
+  std::vector<NotableRun> out;
+  const auto pick = [&](const char* order, const char* why) {
+    // The first run of each configuration under `order` (ties: the smaller run id).
+    const std::string sql =
+        std::string(
+            "SELECT field_m, uavs, scenario, planner FROM (SELECT *, ROW_NUMBER() OVER ("
+            "PARTITION BY field_m, uavs, planner ORDER BY ") +
+        order + ", run_id) AS r FROM runs) WHERE r = 1 ORDER BY run_id";
+    Statement q(db_, sql.c_str());
+    while (q.step()) {
+      out.push_back(
+          {{std::stod(q.cell(0)), std::stoi(q.cell(1)), std::stoi(q.cell(2)), q.text(3)}, why});
+    }
+  };
+  pick("crashed_uavs DESC, conflicts DESC", "most crashes");
+  pick("deviation_ratio_max IS NULL, deviation_ratio_max DESC", "largest deviation");
+  std::sort(out.begin(), out.end(), [](const NotableRun& a, const NotableRun& b) {
+    return a.key.id() != b.key.id() ? a.key.id() < b.key.id() : a.why < b.why;
+  });
+  return out;
 }
 
 void ResultsStore::merge_from(const ResultsStore& other) {

@@ -9,6 +9,7 @@
 #include <set>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "study/study_runner.hpp"
 
@@ -38,6 +39,14 @@ class ResultsStore {
   // The stored run of `planner` with the most crashed UAVs (then conflicts) among the largest
   // UAV count in the smallest field: the kind of failure the thesis shows in Fig. 4.10.
   [[nodiscard]] std::optional<RunKey> worst_run(const std::string& planner) const;
+
+  // For each configuration (field, UAV count, planner): the run with the most crashed UAVs
+  // (then conflicts) and the run with the largest deviation ratio, each once, in run-id order.
+  struct NotableRun {
+    RunKey key;
+    std::string why;  // "most crashes" or "largest deviation"
+  };
+  [[nodiscard]] std::vector<NotableRun> notable_runs() const;
 
   // Copies every run of `other` in; throws InputError on mismatched settings or a duplicate run.
   void merge_from(const ResultsStore& other);

@@ -21,14 +21,14 @@ const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-backgrou
 
 function usage(message) {
   console.error(`replay_test: ${message}`);
-  console.error('usage: node replay_test.mjs NONE_REPLAY.html ASTAR_REPLAY.html ARTIFACT_DIR');
+  console.error('usage: node replay_test.mjs NONE_REPLAY.html ASTAR_REPLAY.html ARTIFACT_DIR [STUDY_INDEX.html]');
   console.log('browser: 0 passed, 2 failed');
   process.exit(1);
 }
 
-const [noneHtml, astarHtml, outDir] = process.argv.slice(2);
-if (!noneHtml || !astarHtml || !outDir || process.argv.length > 5) usage('expected three arguments');
-for (const f of [noneHtml, astarHtml]) if (!existsSync(f)) usage(`no such file: ${f}`);
+const [noneHtml, astarHtml, outDir, indexHtml] = process.argv.slice(2);
+if (!noneHtml || !astarHtml || !outDir || process.argv.length > 6) usage('expected three or four arguments');
+for (const f of [noneHtml, astarHtml, ...(indexHtml ? [indexHtml] : [])]) if (!existsSync(f)) usage(`no such file: ${f}`);
 
 let chromium;
 try {
@@ -153,6 +153,39 @@ async function checkReplay(context, file, { name, crashes, screenshotAt }) {
   }
 }
 
+// A study's index.html: it shows the figures and links replays; following the first replay
+// link must open a working viewer.
+async function checkIndex(context, file) {
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (msg) => problems.push(`console ${msg.type()}: ${msg.text()}`));
+  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
+  page.on('request', (req) => {
+    const url = req.url();
+    if (!url.startsWith('file:') && !url.startsWith('data:')) problems.push(`network request: ${url}`);
+  });
+  try {
+    await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
+    const links = await page.locator('a.replay').count();
+    check(links > 0, 'index.html links no replay');
+    const images = await page.evaluate(() =>
+      [...document.images].filter((img) => img.complete && img.naturalWidth > 0).length);
+    check(images > 0, 'index.html shows no figure');
+    await Promise.all([page.waitForNavigation({ waitUntil: 'load' }), page.locator('a.replay').first().click()]);
+    await page.waitForFunction(() => window.uavcaViewer !== undefined, null, { timeout: 5000 });
+    const error = await page.evaluate(() => window.uavcaViewer.error && window.uavcaViewer.error());
+    check(!error, `the linked replay shows an error: ${error}`);
+    check((await page.evaluate(() => window.uavcaViewer.uavCount())) > 0, 'the linked replay has no UAV');
+    await page.click('#play');
+    await page.waitForTimeout(600);
+    check((await displayedSeconds(page)) > 0, 'the linked replay does not play');
+    check(problems.length === 0, `index and replay: ${problems.join('; ')}`);
+    await page.screenshot({ path: path.join(outDir, 'index-replay.png') });
+  } finally {
+    await page.close();
+  }
+}
+
 const replays = [
   { name: 'none', file: noneHtml, crashes: 1, screenshotAt: 29.6 },
   { name: 'astar', file: astarHtml, crashes: 0, screenshotAt: 30 },
@@ -175,8 +208,18 @@ try {
       console.log(`FAIL replay-${r.name}: ${e instanceof Failure ? e.message : (e && e.message) || e}`);
     }
   }
+  if (indexHtml) {
+    try {
+      await checkIndex(context, indexHtml);
+      passed++;
+      console.log(`ok   study-index: ${indexHtml}`);
+    } catch (e) {
+      failed++;
+      console.log(`FAIL study-index: ${e instanceof Failure ? e.message : (e && e.message) || e}`);
+    }
+  }
 } catch (e) {
-  failed = replays.length - passed;
+  failed = replays.length + (indexHtml ? 1 : 0) - passed;
   console.log(`FAIL cannot run chromium (${CHROMIUM}): ${(e && e.message) || e}`);
 } finally {
   if (context) await context.close().catch(() => {});
