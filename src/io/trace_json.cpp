@@ -47,10 +47,20 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset, const 
   for (const auto& p : trace.plans) {
     json path = json::array();
     for (const Vec2 q : p.path_m) path.push_back({mm(q.x), mm(q.y)});
-    plans.push_back({{"t", mm(p.time_s)},
-                     {"uav", scenario.uavs[p.uav].id},
-                     {"status", to_string(p.status)},
-                     {"path", std::move(path)}});
+    json plan = {{"t", mm(p.time_s)},
+                 {"uav", scenario.uavs[p.uav].id},
+                 {"status", to_string(p.status)},
+                 {"path", std::move(path)}};
+    if (!p.dangerous_cells_by_step.empty()) {
+      json steps = json::array();
+      for (const auto& cells : p.dangerous_cells_by_step) {
+        json step = json::array();
+        for (const Cell c : cells) step.push_back({c.ix, c.iy});
+        steps.push_back(std::move(step));
+      }
+      plan["danger"] = std::move(steps);
+    }
+    plans.push_back(std::move(plan));
   }
   json doc = {{"format", "uavca-trace"},
               {"version", kTraceFormatVersion},

@@ -28,6 +28,8 @@ struct PlanRequest {
   std::span<const Vec2> later_waypoints;  // the mission after the goal
   // Intruders as the detector sees them: position now and velocity from their last movement.
   std::span<const Track> intruders;
+  // Asks the planner to say why it planned what it did (for the replay viewer); off in studies.
+  bool explain = false;
 };
 
 enum class PlanStatus {
@@ -49,6 +51,9 @@ struct PlanResult {
   // promising one); with none, the UAV keeps its last plan, or flies its mission.
   std::vector<Vec2> path_m;
   std::size_t nodes_expanded = 0;
+  // With PlanRequest::explain, for a grid planner: the cells it treated as dangerous at each
+  // decision step from the plan's start (index 0 = now), as far as its plan reaches.
+  std::vector<std::vector<Cell>> dangerous_cells_by_step;
 };
 
 class PathPlanner {

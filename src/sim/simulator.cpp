@@ -164,6 +164,7 @@ class Run {
       request.later_waypoints =
           std::span<const Vec2>(f.mission->waypoints).subspan(f.next_waypoint + 1);
       request.intruders = intruders;
+      request.explain = trace_.has_value();
 
       const auto started = std::chrono::steady_clock::now();
       PlanResult result = f.planner->plan(request);
@@ -182,7 +183,10 @@ class Run {
       } else if (!result.path_m.empty()) {
         std::vector<Vec2> path{f.pose.position};
         path.insert(path.end(), result.path_m.begin(), result.path_m.end());
-        if (trace_) trace_->plans.push_back({now, airborne[a], result.status, path});
+        if (trace_) {
+          trace_->plans.push_back(
+              {now, airborne[a], result.status, path, std::move(result.dangerous_cells_by_step)});
+        }
         f.pursuit = PathPursuit(std::move(path));
       }
       // A fallback with no path keeps flying the last plan if there is one, else the mission.

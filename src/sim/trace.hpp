@@ -7,6 +7,7 @@
 
 #include "core/vec2.hpp"
 #include "plan/planner.hpp"
+#include "world/field.hpp"
 
 namespace uavca {
 
@@ -25,6 +26,8 @@ struct TracePlan {
   std::size_t uav = 0;
   PlanStatus status = PlanStatus::kPlanned;  // a fallback's partial path is recorded too
   std::vector<Vec2> path_m;  // from the UAV's position at time_s to its goal (or as far as it got)
+  // The planner's dangerous grids, decision step by decision step from time_s (grid planners).
+  std::vector<std::vector<Cell>> dangerous_cells_by_step;
 };
 
 struct Trace {

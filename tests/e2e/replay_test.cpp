@@ -29,6 +29,23 @@ TEST_F(Replay, TraceBecomesOneSelfContainedPage) {
   EXPECT_EQ(html.find("href=\"http"), std::string::npos);
 }
 
+TEST_F(Replay, AstarPlansCarryTheirDangerousGrids) {
+  const std::string scenario = write("s.json", kTricky);
+  ASSERT_EQ(run("simulate " + quoted(scenario) + " --planner astar-conservative --trace " +
+                quoted(path("t.json")))
+                .status,
+            0);
+  const auto trace = nlohmann::json::parse(read_all(path("t.json")));
+  ASSERT_FALSE(trace["plans"].empty());
+  const auto& plan = trace["plans"][0];
+  ASSERT_TRUE(plan.contains("danger"));
+  // One list of cells per decision step from the plan's start; in a head-on encounter every
+  // step has the intruder's predicted cell.
+  ASSERT_FALSE(plan["danger"].empty());
+  for (const auto& step : plan["danger"]) EXPECT_EQ(step.size(), 1u);
+  EXPECT_EQ(plan["danger"][0][0][1], 50);  // the intruder flies along y = 250 m: row 50
+}
+
 TEST_F(Replay, SimulateWritesTheReplayInOneGo) {
   const std::string scenario = write("s.json", kTricky);
   const CliResult r = run("simulate " + quoted(scenario) + " --planner astar-conservative --html " +

@@ -184,6 +184,11 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
     result.path_m.push_back(field.center_of(search.path[i].cell));
   }
   if (result.status == PlanStatus::kPlanned) result.path_m.push_back(request.goal_m);
+  if (request.explain && !search.path.empty()) {
+    for (int k = 0; k <= search.path.back().step; ++k) {
+      result.dangerous_cells_by_step.push_back(danger.blocked_cells(k));
+    }
+  }
   return result;
 }
 

@@ -33,6 +33,19 @@ std::span<const IntruderAtStep> DangerGrid::extend_to(std::size_t k) const {
   return by_step_[k];
 }
 
+std::vector<Cell> DangerGrid::blocked_cells(int step) const {
+  std::vector<Cell> cells;
+  for (const auto& at : this->at(step)) {
+    for (int dx = -radius_cells_; dx <= radius_cells_; ++dx) {
+      for (int dy = -radius_cells_; dy <= radius_cells_; ++dy) {
+        const Cell c{at.cell.ix + dx, at.cell.iy + dy};
+        if (field_.in_grid(c)) cells.push_back(c);
+      }
+    }
+  }
+  return cells;
+}
+
 bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) const {
   const auto before = at(step_from);
   const auto after = at(step_to);

@@ -33,6 +33,8 @@ class DangerGrid {
   // predicted within the danger radius of `to` at step_to, or makes the move the other way
   // (a swap of cells between the two steps).
   [[nodiscard]] bool move_blocked(Cell from, int step_from, Cell to, int step_to) const;
+  // The blocked cells of the grid at `step` (each intruder's cell and its danger radius).
+  [[nodiscard]] std::vector<Cell> blocked_cells(int step) const;
 
  private:
   [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;

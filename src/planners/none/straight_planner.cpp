@@ -2,6 +2,10 @@
 
 namespace uavca {
 
-PlanResult StraightPlanner::plan(const PlanRequest&) { return {PlanStatus::kKeepRoute, {}, 0}; }
+PlanResult StraightPlanner::plan(const PlanRequest&) {
+  PlanResult keep;
+  keep.status = PlanStatus::kKeepRoute;
+  return keep;
+}
 
 }  // namespace uavca
