@@ -206,7 +206,7 @@ int run_study_command(StudyOptions& o) {
   StudyRanks ranks;
   const std::string settings = settings_json(spec, preset, planner_overrides);
   std::optional<ResultsStore> store;
-  std::vector<std::uint32_t> todo;
+  std::vector<std::uint32_t> pending;
   bool ok = true;
   std::string error;
   if (ranks.coordinator()) {
@@ -215,14 +215,14 @@ int run_study_command(StudyOptions& o) {
       store->bind_settings(settings);
       const auto finished = store->finished_run_ids();
       for (std::size_t i = 0; i < runs.size(); ++i) {
-        if (!finished.contains(runs[i].id())) todo.push_back(std::uint32_t(i));
+        if (!finished.contains(runs[i].id())) pending.push_back(std::uint32_t(i));
       }
     } catch (const InputError& e) {
       ok = false;
       error = e.what();
     }
   }
-  const std::vector<std::uint32_t> share = ranks.deal(todo, ok);
+  const std::vector<std::uint32_t> share = ranks.deal(pending, ok);
   if (!ok) {
     if (ranks.coordinator()) throw InputError(error);
     return 2;
@@ -245,10 +245,10 @@ int run_study_command(StudyOptions& o) {
 
   std::fprintf(stderr,
                "study: %zu runs in the grid, %zu already in %s, %zu to do on %d workers%s\n",
-               runs.size(), runs.size() - todo.size(), o.out.c_str(), todo.size(), o.jobs,
+               runs.size(), runs.size() - pending.size(), o.out.c_str(), pending.size(), o.jobs,
                ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
   try {
-    ProgressPrinter progress(runs.size() - todo.size());
+    ProgressPrinter progress(runs.size() - pending.size());
     std::size_t stored = 0;
     const auto started = std::chrono::steady_clock::now();
     const auto keep = [&](std::vector<RunRecord>&& batch) {
@@ -256,7 +256,7 @@ int run_study_command(StudyOptions& o) {
       stored += batch.size();
     };
     const auto report_progress = [&] {
-      progress({stored, todo.size(),
+      progress({stored, pending.size(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
     };
     StudyCallbacks callbacks;

@@ -71,11 +71,11 @@ StudyRanks::~StudyRanks() {
 #endif
 }
 
-std::vector<std::uint32_t> StudyRanks::deal(const std::vector<std::uint32_t>& todo, bool& ok) {
-  std::vector<std::uint32_t> all = todo;
+std::vector<std::uint32_t> StudyRanks::deal(const std::vector<std::uint32_t>& pending, bool& ok) {
+  std::vector<std::uint32_t> all = pending;
 #ifdef UAVCA_WITH_MPI
   if (mpi_) {
-    long long count = ok ? (long long)(todo.size()) : -1;
+    long long count = ok ? (long long)(pending.size()) : -1;
     MPI_Bcast(&count, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
     ok = count >= 0;
     if (!ok) return {};

@@ -24,7 +24,8 @@ class StudyRanks {
 
   // Rank 0 passes the indices left to run and whether it could open the store; every rank gets
   // back its own share, or nothing (ok false everywhere) when rank 0 could not go on.
-  [[nodiscard]] std::vector<std::uint32_t> deal(const std::vector<std::uint32_t>& todo, bool& ok);
+  [[nodiscard]] std::vector<std::uint32_t> deal(const std::vector<std::uint32_t>& pending,
+                                                bool& ok);
   // The total to run, as rank 0 knows it.
   [[nodiscard]] std::size_t total() const { return total_; }
 
