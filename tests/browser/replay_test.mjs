@@ -53,9 +53,8 @@ const shownNumber = async (page, id) => {
   return parseInt(text, 10);
 };
 
-// One replay: `crashes` is the number of crash marks it must show once the crash has happened.
-async function checkReplay(context, file, { name, crashes, screenshotAt }) {
-  const page = await context.newPage();
+// Everything a page must not do: log to the console, throw, or reach past file: and data: URLs.
+function watch(page) {
   const problems = [];
   page.on('console', (msg) => problems.push(`console ${msg.type()}: ${msg.text()}`));
   page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
@@ -63,6 +62,13 @@ async function checkReplay(context, file, { name, crashes, screenshotAt }) {
     const url = req.url();
     if (!url.startsWith('file:') && !url.startsWith('data:')) problems.push(`network request: ${url}`);
   });
+  return problems;
+}
+
+// One replay: `crashes` is the number of crash marks it must show once the crash has happened.
+async function checkReplay(context, file, { name, crashes, screenshotAt }) {
+  const page = await context.newPage();
+  const problems = watch(page);
   const noProblems = (when) => check(problems.length === 0, `${when}: ${problems.join('; ')}`);
   try {
     await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
@@ -157,13 +163,7 @@ async function checkReplay(context, file, { name, crashes, screenshotAt }) {
 // link must open a working viewer.
 async function checkIndex(context, file) {
   const page = await context.newPage();
-  const problems = [];
-  page.on('console', (msg) => problems.push(`console ${msg.type()}: ${msg.text()}`));
-  page.on('pageerror', (err) => problems.push(`page error: ${err.message}`));
-  page.on('request', (req) => {
-    const url = req.url();
-    if (!url.startsWith('file:') && !url.startsWith('data:')) problems.push(`network request: ${url}`);
-  });
+  const problems = watch(page);
   try {
     await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: 'load' });
     const links = await page.locator('a.replay').count();
