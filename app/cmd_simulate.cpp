@@ -11,7 +11,6 @@
 #include "io/result_json.hpp"
 #include "io/scenario_json.hpp"
 #include "io/trace_json.hpp"
-#include "planners/registry.hpp"
 #include "run_options.hpp"
 #include "sim/simulator.hpp"
 
@@ -64,25 +63,7 @@ int run_simulate(const SimulateOptions& o) {
   const Scenario scenario = load_scenario(o.file, preset.world);
 
   // Check every planner and its parameters before running anything.
-  std::vector<std::pair<const PlannerEntry*, PlannerFactory>> runs;
-  for (const auto& name : o.planners) {
-    const PlannerEntry* entry = find_planner(name);
-    if (entry == nullptr) {
-      throw InputError("unknown planner '" + name + "' (known: " + planner_names() + ")");
-    }
-    std::vector<ParamOverride> mine;
-    for (const auto& ov : planner_overrides) {
-      if (o.planners.size() == 1 || entry->accepts(ov.key)) mine.push_back(ov);
-    }
-    runs.emplace_back(entry, entry->configure(mine));
-  }
-  for (const auto& ov : planner_overrides) {
-    bool used = false;
-    for (const auto& [entry, factory] : runs) used = used || entry->accepts(ov.key);
-    if (!used)
-      throw InputError("unknown parameter '" + ov.key +
-                       "' (see `uavca params` and `uavca planners`)");
-  }
+  const auto runs = configure_planners(o.planners, planner_overrides);
   for (const std::string* file : {&o.trace, &o.html}) {
     if (file->empty()) continue;
     if (runs.size() != 1) throw InputError("--trace and --html take a run of one planner");
@@ -91,8 +72,8 @@ int run_simulate(const SimulateOptions& o) {
   const bool record = !o.trace.empty() || !o.html.empty();
 
   std::vector<nlohmann::json> results;
-  for (const auto& [entry, factory] : runs) {
-    const RunOutput out = simulate(scenario, preset, factory, {entry->name, record});
+  for (const auto& [name, factory] : runs) {
+    const RunOutput out = simulate(scenario, preset, factory, {name, record});
     results.push_back(metrics_to_json(out.metrics));
     if (out.trace) {
       const std::string trace = trace_to_json(scenario, preset, out.metrics, *out.trace);

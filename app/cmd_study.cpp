@@ -18,7 +18,6 @@
 #include "io/replay_html.hpp"
 #include "io/results_store.hpp"
 #include "io/trace_json.hpp"
-#include "planners/registry.hpp"
 #include "run_options.hpp"
 #include "sim/simulator.hpp"
 #include "study/study_runner.hpp"
@@ -93,6 +92,15 @@ class ProgressPrinter {
 
 int run_report(const std::string& dir);
 
+// A stored run flown again with its trace recorded (runs are deterministic), as trace JSON.
+std::string fly_again_with_trace(const RunKey& key, const StudySpec& spec, const Preset& preset,
+                                 const PlannerFactory& factory) {
+  const Scenario scenario =
+      study_scenario(preset, key.field_m, key.uavs, scenario_seed(spec.seed, key.scenario));
+  const RunOutput run = simulate(scenario, preset, factory, {key.planner, true});
+  return trace_to_json(scenario, preset, run.metrics, *run.trace);
+}
+
 // Fig. 4.10: the trajectories of one run. The run is flown again with its trace recorded (runs
 // are deterministic) and written to DIR/traces/; returns its file name inside DIR, or "".
 std::string write_trajectory_trace(const ResultsStore& store, const StudySpec& spec,
@@ -104,13 +112,10 @@ std::string write_trajectory_trace(const ResultsStore& store, const StudySpec& s
   const auto& [planner, factory] = chosen != factories.end() ? *chosen : factories.front();
   const auto key = store.worst_run(planner);
   if (!key) return "";
-  const Scenario scenario =
-      study_scenario(preset, key->field_m, key->uavs, scenario_seed(spec.seed, key->scenario));
-  const RunOutput run = simulate(scenario, preset, factory, {planner, true});
   std::filesystem::create_directories(std::filesystem::path(out) / "traces");
   const std::string name = "traces/" + key->id() + ".json";
   write_file_atomically(std::filesystem::path(out) / name,
-                        trace_to_json(scenario, preset, run.metrics, *run.trace));
+                        fly_again_with_trace(*key, spec, preset, factory));
   return name;
 }
 
@@ -129,12 +134,9 @@ void write_replays(const ResultsStore& store, const StudySpec& spec, const Prese
     if (factory == factories.end()) continue;  // a planner of an earlier grid on this DIR
     const std::string file = "replays/" + key.id() + ".html";
     if (!std::filesystem::exists(std::filesystem::path(out) / file)) {
-      const Scenario scenario =
-          study_scenario(preset, key.field_m, key.uavs, scenario_seed(spec.seed, key.scenario));
-      const RunOutput run = simulate(scenario, preset, factory->second, {key.planner, true});
       write_file_atomically(
           std::filesystem::path(out) / file,
-          replay_html(trace_to_json(scenario, preset, run.metrics, *run.trace), key.id()));
+          replay_html(fly_again_with_trace(key, spec, preset, factory->second), key.id()));
     }
     list.push_back({{"run_id", key.id()},
                     {"field_m", key.field_m},
@@ -177,24 +179,7 @@ int run_study_command(StudyOptions& o) {
   spec.uav_counts.erase(std::unique(spec.uav_counts.begin(), spec.uav_counts.end()),
                         spec.uav_counts.end());
 
-  PlannerFactories factories;
-  for (const auto& name : spec.planners) {
-    const PlannerEntry* entry = find_planner(name);
-    if (entry == nullptr) {
-      throw InputError("unknown planner '" + name + "' (known: " + planner_names() + ")");
-    }
-    std::vector<ParamOverride> mine;
-    for (const auto& ov : planner_overrides) {
-      if (entry->accepts(ov.key)) mine.push_back(ov);
-    }
-    factories.emplace_back(name, entry->configure(mine));
-  }
-  for (const auto& ov : planner_overrides) {
-    bool used = false;
-    for (const auto& name : spec.planners) used = used || find_planner(name)->accepts(ov.key);
-    if (!used)
-      throw InputError("unknown parameter '" + ov.key + "' for the planners of this study");
-  }
+  const PlannerFactories factories = configure_planners(spec.planners, planner_overrides);
 
   std::vector<RunKey> runs = enumerate_runs(spec);
   if (!o.shard.empty()) {

@@ -1,6 +1,7 @@
 #include "run_options.hpp"
 
 #include "core/error.hpp"
+#include "planners/registry.hpp"
 
 namespace uavca::app {
 
@@ -22,6 +23,32 @@ Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const 
     planner_overrides->push_back(o);
   }
   return p;
+}
+
+std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
+    const std::vector<std::string>& names, const std::vector<ParamOverride>& overrides) {
+  std::vector<std::pair<std::string, PlannerFactory>> factories;
+  std::vector<bool> used(overrides.size(), false);
+  for (const auto& name : names) {
+    const PlannerEntry* entry = find_planner(name);
+    if (entry == nullptr) {
+      throw InputError("unknown planner '" + name + "' (known: " + planner_names() + ")");
+    }
+    std::vector<ParamOverride> mine;
+    for (std::size_t i = 0; i < overrides.size(); ++i) {
+      if (!entry->accepts(overrides[i].key)) continue;
+      mine.push_back(overrides[i]);
+      used[i] = true;
+    }
+    factories.emplace_back(name, entry->configure(mine));
+  }
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    if (!used[i]) {
+      throw InputError("unknown parameter '" + overrides[i].key +
+                       "' (see `uavca params` and `uavca planners`)");
+    }
+  }
+  return factories;
 }
 
 }  // namespace uavca::app

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/params.hpp"
+#include "plan/planner.hpp"
 #include "sim/preset.hpp"
 
 namespace uavca::app {
@@ -19,5 +20,10 @@ struct RunOptions {
   // returned in `planner_overrides` (or rejected as unknown when `allow_planner` is false).
   [[nodiscard]] Preset resolve(std::vector<ParamOverride>* planner_overrides) const;
 };
+
+// Each named planner configured with the overrides it accepts. InputError for an unknown planner,
+// a bad value, or an override that none of them accepts.
+[[nodiscard]] std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
+    const std::vector<std::string>& names, const std::vector<ParamOverride>& overrides);
 
 }  // namespace uavca::app
