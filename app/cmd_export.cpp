@@ -41,8 +41,8 @@ int run_export(const ExportOptions& o) {
     write_file_atomically(o.out, kml);
     return 0;
   }
-  if (o.format != "qgc-wpl" && o.format != "plan") {
-    throw InputError("--format '" + o.format + "': known formats: qgc-wpl, plan, kml");
+  if (o.format != "qgc-wpl" && o.format != "plan" && o.format != "course") {
+    throw InputError("--format '" + o.format + "': known formats: qgc-wpl, plan, kml, course");
   }
   const bool plan = o.format == "plan";
   const std::string extension = plan ? ".plan" : ".waypoints";
@@ -53,7 +53,9 @@ int run_export(const ExportOptions& o) {
   Scenario scenario;
   if (is_trace(text)) {
     if (!(o.tolerance_m > 0.0)) throw InputError("--tolerance must be positive");
-    for (const FlownTrack& track : read_flown_run(text, o.file).uavs) {
+    const FlownRun flown = read_flown_run(text, o.file);
+    scenario.field = {flown.field_m, preset.world.cell_m};
+    for (const FlownTrack& track : flown.uavs) {
       if (track.position_m.size() < 2) continue;  // it never flew
       const std::vector<Vec2> points = turning_points(track.position_m, o.tolerance_m);
       UavMission m;
@@ -65,6 +67,13 @@ int run_export(const ExportOptions& o) {
     }
   } else {
     scenario = read_scenario_file(o.file, preset.world);
+  }
+  if (o.format == "course") {
+    // One file, -o, for the test bed or a study over a folder of courses.
+    write_file_atomically(o.out, course_to_text(scenario, origin, o.altitude_m));
+    std::fprintf(stderr, "export: %zu planes as a course in %s\n", scenario.uavs.size(),
+                 o.out.c_str());
+    return 0;
   }
   std::error_code ec;
   if (!fs::is_directory(o.out, ec)) {
@@ -122,9 +131,11 @@ void add_export(CLI::App& app, Action& action) {
                   "scenario file (JSON, or a test bed's .course file), or a trace (its UAVs' "
                   "flown tracks as missions; with kml, the tracks and crashes)")
       ->required();
-  cmd->add_option("--format", e->format,
-                  "qgc-wpl (ArduPilot's .waypoints), plan (QGroundControl's .plan JSON) or kml "
-                  "(Google Earth: a trace's flown tracks and crashes, into the file -o)")
+  cmd->add_option(
+         "--format", e->format,
+         "qgc-wpl (ArduPilot's .waypoints), plan (QGroundControl's .plan JSON) or kml "
+         "(Google Earth: a trace's flown tracks and crashes, into the file -o) or course (the "
+         "AU_UAV_ROS test bed's course file, into the file -o)")
       ->capture_default_str();
   cmd->add_option("--origin", e->origin, "LAT,LON of the field's south-west corner, degrees")
       ->required();
@@ -137,7 +148,8 @@ void add_export(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--start", e->start, "with kml: the UTC instant of the run's time 0")
       ->capture_default_str();
-  cmd->add_option("-o,--out", e->out, "folder to write the mission files into (kml: the file)")
+  cmd->add_option("-o,--out", e->out,
+                  "folder to write the mission files into (kml, course: the file)")
       ->required();
   e->run.add_to(*cmd);
   cmd->callback([e, &action] { action = [e] { return run_export(*e); }; });

@@ -15,6 +15,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "external_script.hpp"
+#include "io/course_folder.hpp"
 #include "io/replay_html.hpp"
 #include "io/results_store.hpp"
 #include "io/trace_json.hpp"
@@ -30,11 +31,13 @@ struct StudyOptions {
   StudySpec spec;
   int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
   std::string out = "results";
-  std::string shard;  // "K/N"
+  std::string shard;    // "K/N"
+  std::string courses;  // a folder of course files: the study's scenarios
   bool report = true;
   RunOptions run;
   // What the command line gave, so that a study preset fills in only the rest.
   bool planners_given = false, uavs_given = false, out_given = false;
+  std::vector<std::string> grid_options_given;  // --uavs, --fields, ..., for --courses to refuse
 };
 
 std::pair<int, int> parse_shard(const std::string& text) {
@@ -53,11 +56,18 @@ std::string settings_json(const StudySpec& spec, const Preset& preset,
   for (const auto& p : preset.describe()) params[p.name] = p.value;
   nlohmann::json planner = nlohmann::json::object();
   for (const auto& o : planner_overrides) planner[o.key] = o.value;
-  return nlohmann::json{{"seed", std::to_string(spec.seed)},
-                        {"preset", preset.name},
-                        {"params", params},
-                        {"planner_params", planner}}
-      .dump();
+  nlohmann::json settings{{"seed", std::to_string(spec.seed)},
+                          {"preset", preset.name},
+                          {"params", params},
+                          {"planner_params", planner}};
+  if (!spec.courses.empty()) {
+    // Which files, and what they held: an edited, added or removed course is another study.
+    nlohmann::json courses = nlohmann::json::object();
+    for (const auto& c : spec.courses) courses[c.name] = std::to_string(c.digest);
+    settings["courses"] = courses;
+    settings.erase("seed");  // nothing is drawn
+  }
+  return settings.dump();
 }
 
 std::string clock_text(double s) {
@@ -97,8 +107,7 @@ int run_report(const std::string& dir);
 // A stored run flown again with its trace recorded (runs are deterministic), as trace JSON.
 std::string fly_again_with_trace(const RunKey& key, const StudySpec& spec, const Preset& preset,
                                  const PlannerFactory& factory) {
-  const Scenario scenario =
-      study_scenario(preset, key.field_m, key.uavs, scenario_seed(spec.seed, key.scenario));
+  const Scenario scenario = scenario_of(spec, preset, key);
   const RunOutput run = simulate(scenario, preset, factory, {key.planner, true});
   return trace_to_json(scenario, preset, run.metrics, *run.trace);
 }
@@ -141,6 +150,7 @@ void write_replays(const ResultsStore& store, const StudySpec& spec, const Prese
           replay_html(fly_again_with_trace(key, spec, preset, factory->second), key.id()).html);
     }
     list.push_back({{"run_id", key.id()},
+                    {"course", key.course},
                     {"field_m", key.field_m},
                     {"uavs", key.uavs},
                     {"planner", key.planner},
@@ -156,9 +166,28 @@ void write_study_json(const std::string& out, const StudySpec& spec, const std::
   nlohmann::json doc = nlohmann::json::parse(settings);
   if (!trajectory.empty()) doc["trajectory_trace"] = trajectory;
   doc["planners"] = spec.planners;
-  doc["uavs"] = spec.uav_counts;
-  doc["fields"] = spec.fields_m;
-  doc["scenarios"] = spec.scenarios;
+  if (spec.courses.empty()) {
+    doc["uavs"] = spec.uav_counts;
+    doc["fields"] = spec.fields_m;
+    doc["scenarios"] = spec.scenarios;
+  } else {
+    // The configurations the courses make; how many courses each holds varies.
+    std::vector<int> uavs;
+    std::vector<double> fields;
+    nlohmann::json names = nlohmann::json::array();
+    for (const auto& c : spec.courses) {
+      uavs.push_back(int(c.scenario.uavs.size()));
+      fields.push_back(c.scenario.field.size_m);
+      names.push_back(c.name);
+    }
+    std::sort(uavs.begin(), uavs.end());
+    std::sort(fields.begin(), fields.end());
+    uavs.erase(std::unique(uavs.begin(), uavs.end()), uavs.end());
+    fields.erase(std::unique(fields.begin(), fields.end()), fields.end());
+    doc["uavs"] = uavs;
+    doc["fields"] = fields;
+    doc["courses"] = names;
+  }
   write_file_atomically(std::filesystem::path(out) / "study.json", doc.dump(2) + "\n");
 }
 
@@ -183,6 +212,13 @@ int run_study_command(StudyOptions& o) {
     if (!(f > 0.0) || f > 1e6) throw InputError("--fields: a field size must be in (0, 1e6] m");
   }
   if (spec.scenarios < 1) throw InputError("--scenarios must be at least 1");
+  if (!o.courses.empty()) {
+    if (!o.grid_options_given.empty()) {
+      throw InputError("--courses gives the study's scenarios, so " + o.grid_options_given.front() +
+                       " does not apply");
+    }
+    spec.courses = read_course_folder(o.courses, preset.world);
+  }
   std::sort(spec.uav_counts.begin(), spec.uav_counts.end());
   spec.uav_counts.erase(std::unique(spec.uav_counts.begin(), spec.uav_counts.end()),
                         spec.uav_counts.end());
@@ -323,6 +359,9 @@ void add_study(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--scenarios", o->spec.scenarios, "scenarios per configuration")
       ->capture_default_str();
+  cmd->add_option("--courses", o->courses,
+                  "a folder of the test bed's .course files: each is a scenario, flown by every "
+                  "planner (instead of the seeded grid of --fields, --uavs, --scenarios)");
   cmd->add_option("--seed", o->spec.seed, "the study's seed (scenario s has its own derived seed)")
       ->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "worker threads (default: all cores)")->capture_default_str();
@@ -335,6 +374,9 @@ void add_study(CLI::App& app, Action& action) {
     o->planners_given = cmd->count("--planners") > 0;
     o->uavs_given = cmd->count("--uavs") > 0;
     o->out_given = cmd->count("--out") > 0;
+    for (const char* grid : {"--uavs", "--fields", "--scenarios", "--seed"}) {
+      if (cmd->count(grid) > 0) o->grid_options_given.push_back(grid);
+    }
     action = [o] { return run_study_command(*o); };
   });
 

@@ -23,6 +23,7 @@ namespace {
                     {"uavs", r.key.uavs},
                     {"scenario", r.key.scenario},
                     {"planner", r.key.planner},
+                    {"course", r.key.course},
                     {"scenario_seed", std::to_string(r.scenario_seed)},
                     {"metrics", metrics_to_json(r.metrics)}});
   }
@@ -34,7 +35,7 @@ namespace {
   for (const auto& j : nlohmann::json::parse(text)) {
     RunRecord r;
     r.key = {j.at("field_m").get<double>(), j.at("uavs").get<int>(), j.at("scenario").get<int>(),
-             j.at("planner").get<std::string>()};
+             j.at("planner").get<std::string>(), j.at("course").get<std::string>()};
     r.scenario_seed = std::stoull(j.at("scenario_seed").get<std::string>());
     r.metrics = metrics_from_json(j.at("metrics"));
     batch.push_back(std::move(r));

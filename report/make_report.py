@@ -951,7 +951,9 @@ class Evaluator:
             "density-limit": self.density,
         }
         try:
-            if cid in special:
+            if self.s.settings.get("courses"):
+                v = not_eval("the study flew course files, not the thesis's generated scenarios")
+            elif cid in special:
                 v = special[cid](c)
             elif "value" in c:
                 v = self.value_claim(c)
@@ -1344,7 +1346,8 @@ def config_section(study):
         ("planners", ", ".join(f"`{p}`" for p in (s.get("planners") or study.planners))),
         ("UAV counts", ", ".join(str(n) for n in (s.get("uavs") or study.counts))),
         ("fields (m)", ", ".join(ffield(f) for f in (s.get("fields") or study.fields))),
-        ("scenarios per configuration", s.get("scenarios", "n/a")),
+        ("scenarios per configuration", s.get("scenarios", "n/a") if not s.get("courses") else
+         f"the course files of its field and plane count ({len(s['courses'])} courses in all)"),
         ("overrides (`--set`)", ", ".join(f"`{k}={v}`" for k, v in (s.get("overrides") or {}).items()) or "none"),
         ("crash rule (from the runs)", ", ".join(study.crash_rules) or "n/a"),
         ("runs in runs.csv", f"{study.n_runs}" + (f" (the grid has {expected})" if expected else "")),

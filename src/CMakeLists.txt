@@ -47,6 +47,6 @@ if(uavca_viewer_slot EQUAL -1)
 endif()
 configure_file(io/viewer_template.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp @ONLY)
 uavca_module(io SOURCES io/scenario_json.cpp io/result_json.cpp io/trace_json.cpp
-             io/results_store.cpp io/replay_pack.cpp io/replay_html.cpp io/course_file.cpp io/qgc_wpl.cpp io/kml.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp
+             io/results_store.cpp io/replay_pack.cpp io/replay_html.cpp io/course_file.cpp io/course_folder.cpp io/qgc_wpl.cpp io/kml.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp
              DEPS uavca::sim uavca::study nlohmann_json::nlohmann_json SQLite::SQLite3 ZLIB::ZLIB
              PkgConfig::GEOGRAPHICLIB)

@@ -208,6 +208,35 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
   return course;
 }
 
+std::string course_to_text(const Scenario& scenario, GeoOrigin south_west, double altitude_m) {
+  const double size_m = scenario.field.size_m;
+  const LatLon corner = GeoFrame(south_west).to_geodetic({0.0, size_m});
+  // The reader's frame: tangent at the north-west corner, which is local (0, size).
+  const GeoFrame frame({corner.lat_deg, corner.lon_deg}, {0.0, size_m});
+  char size_text[32];
+  const auto r = std::to_chars(size_text, size_text + sizeof size_text, size_m);
+  std::string out = "# AU_UAV_ROS course, written by uavca\n";
+  out += "#\tField size: " + std::string(size_text, r.ptr) + " m\n";
+  char line[128];
+  // Nine decimals of a degree are 0.1 mm: the file does not move a point.
+  std::snprintf(line, sizeof line, "#\tNorth-west corner: (%.9f, %.9f)\n", corner.lat_deg,
+                corner.lon_deg);
+  out += line;
+  out += "# planeID latitude longitude altitude: each plane's start, then its waypoints\n";
+  for (std::size_t i = 0; i < scenario.uavs.size(); ++i) {
+    const UavMission& m = scenario.uavs[i];
+    out += "\n";
+    const auto put = [&](Vec2 p) {
+      const LatLon g = frame.to_geodetic(p);
+      std::snprintf(line, sizeof line, "%zu %.9f %.9f %g\n", i, g.lat_deg, g.lon_deg, altitude_m);
+      out += line;
+    };
+    put(m.start);
+    for (const Vec2 w : m.waypoints) put(w);
+  }
+  return out;
+}
+
 Scenario read_scenario_file(const std::filesystem::path& path, const WorldDefaults& defaults) {
   if (path.extension() == ".course") {
     return parse_course(read_text_file(path), defaults, path.string()).scenario;

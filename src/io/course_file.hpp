@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "io/geo_frame.hpp"
 #include "sim/sim_params.hpp"
 #include "world/scenario.hpp"
 
@@ -31,6 +32,14 @@ struct Course {
 // `source` names the input in messages; a malformed line is an InputError naming its number.
 [[nodiscard]] Course parse_course(std::string_view text, const WorldDefaults& defaults,
                                   std::string_view source);
+
+// A scenario as a course file, for the test bed or for a study over a folder of courses: a
+// header naming the field's size and north-west corner, then each plane's start and waypoints,
+// plane by plane. `south_west` is where the field's (0, 0) is on the earth. The format numbers
+// its planes, so the scenario's ids become 0, 1, 2, ... in its order; `altitude_m` is every
+// line's altitude. Read back, the points come to within a millimetre of where they were.
+[[nodiscard]] std::string course_to_text(const Scenario& scenario, GeoOrigin south_west,
+                                         double altitude_m);
 
 // A scenario file of either kind, by its extension: `.course`, the test bed's course file;
 // anything else, the JSON scenario (io/scenario_json.hpp).

@@ -27,7 +27,8 @@ CREATE TABLE IF NOT EXISTS runs(
   survival_rate REAL, deviation_ratio_mean REAL, deviation_ratio_max REAL,
   min_separation_m REAL, missions_completed INTEGER, time_to_complete_s_mean REAL,
   duration_s REAL, planner_calls INTEGER, plan_time_ms_p50 REAL, plan_time_ms_p99 REAL,
-  plan_time_ms_max REAL, nodes_expanded INTEGER, fallbacks INTEGER, boundary_clamps INTEGER);
+  plan_time_ms_max REAL, nodes_expanded INTEGER, fallbacks INTEGER, boundary_clamps INTEGER,
+  course TEXT NOT NULL DEFAULT '');
 CREATE TABLE IF NOT EXISTS uavs(
   run_id TEXT NOT NULL, uav_index INTEGER NOT NULL, uav_id TEXT NOT NULL, crashed INTEGER,
   crash_time_s REAL, waypoints_reached INTEGER, waypoints_total INTEGER, completed INTEGER,
@@ -114,19 +115,26 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
-std::string first_difference(const std::string& a, const std::string& b) {
-  const auto ja = nlohmann::json::parse(a, nullptr, false);
-  const auto jb = nlohmann::json::parse(b, nullptr, false);
-  if (ja.is_object() && jb.is_object()) {
-    for (const auto& [k, v] : ja.items()) {
-      if (!jb.contains(k)) return k + " (missing)";
-      if (jb[k] != v) return k + " (" + v.dump() + " stored, " + jb[k].dump() + " now)";
+// The first setting that differs, as a path into the settings ("courses.a (... stored, ...
+// now)"): objects are compared key by key, so one changed course is named, not the whole list.
+std::string first_difference(const nlohmann::json& a, const nlohmann::json& b,
+                             const std::string& path) {
+  if (a.is_object() && b.is_object()) {
+    const std::string prefix = path.empty() ? "" : path + ".";
+    for (const auto& [k, v] : a.items()) {
+      if (!b.contains(k)) return prefix + k + " (missing now)";
+      if (b[k] != v) return first_difference(v, b[k], prefix + k);
     }
-    for (const auto& [k, v] : jb.items()) {
-      if (!ja.contains(k)) return k + " (new)";
+    for (const auto& [k, v] : b.items()) {
+      if (!a.contains(k)) return prefix + k + " (new)";
     }
   }
-  return "settings";
+  return (path.empty() ? "settings" : path) + " (" + a.dump() + " stored, " + b.dump() + " now)";
+}
+
+std::string first_difference(const std::string& a, const std::string& b) {
+  return first_difference(nlohmann::json::parse(a, nullptr, false),
+                          nlohmann::json::parse(b, nullptr, false), "");
 }
 
 }  // namespace
@@ -153,6 +161,10 @@ ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") 
     if (!Statement(db_, "SELECT 1 FROM pragma_table_info('uavs') WHERE name='cooperative'")
              .step()) {
       exec("ALTER TABLE uavs ADD COLUMN cooperative INTEGER NOT NULL DEFAULT 1;");
+    }
+    // Likewise stores from before studies over course files: every run was of the seeded grid.
+    if (!Statement(db_, "SELECT 1 FROM pragma_table_info('runs') WHERE name='course'").step()) {
+      exec("ALTER TABLE runs ADD COLUMN course TEXT NOT NULL DEFAULT '';");
     }
     Statement get(db_, "SELECT value FROM meta WHERE key='format'");
     if (get.step()) {
@@ -217,7 +229,8 @@ std::size_t ResultsStore::run_count() const {
 void ResultsStore::add(std::span<const RunRecord> records) {
   exec("BEGIN IMMEDIATE;");
   try {
-    Statement run(db_, "INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement run(db_,
+                  "INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     Statement uav(db_, "INSERT INTO uavs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     for (const auto& r : records) {
       const RunMetrics& m = r.metrics;
@@ -246,6 +259,7 @@ void ResultsStore::add(std::span<const RunRecord> records) {
           .bind(22, m.nodes_expanded)
           .bind(23, m.fallbacks)
           .bind(24, m.boundary_clamps)
+          .bind(25, r.key.course)
           .run_and_reset();
       for (std::size_t i = 0; i < m.uavs.size(); ++i) {
         const UavOutcome& u = m.uavs[i];
@@ -276,13 +290,13 @@ void ResultsStore::add(std::span<const RunRecord> records) {
 
 std::optional<RunKey> ResultsStore::worst_run(const std::string& planner) const {
   Statement q(db_,
-              "SELECT field_m, uavs, scenario FROM runs WHERE planner = ?1 AND "
-              "field_m = (SELECT MIN(field_m) FROM runs WHERE planner = ?1) AND "
-              "uavs = (SELECT MAX(uavs) FROM runs WHERE planner = ?1) "
-              "ORDER BY crashed_uavs DESC, conflicts DESC, run_id LIMIT 1");
+              "SELECT field_m, uavs, scenario, course FROM runs WHERE planner = ?1 AND "
+              "field_m = (SELECT MIN(field_m) FROM runs WHERE planner = ?1) "
+              "ORDER BY uavs DESC, crashed_uavs DESC, conflicts DESC, run_id LIMIT 1");
   q.bind(1, planner);
   if (!q.step()) return std::nullopt;
-  return RunKey{std::stod(q.cell(0)), std::stoi(q.cell(1)), std::stoi(q.cell(2)), planner};
+  return RunKey{std::stod(q.cell(0)), std::stoi(q.cell(1)), std::stoi(q.cell(2)), planner,
+                q.text(3)};
 }
 
 std::vector<ResultsStore::NotableRun> ResultsStore::notable_runs() const {
@@ -291,13 +305,14 @@ std::vector<ResultsStore::NotableRun> ResultsStore::notable_runs() const {
     // The first run of each configuration under `order` (ties: the smaller run id).
     const std::string sql =
         std::string(
-            "SELECT field_m, uavs, scenario, planner FROM (SELECT *, ROW_NUMBER() OVER ("
+            "SELECT field_m, uavs, scenario, planner, course FROM (SELECT *, ROW_NUMBER() OVER ("
             "PARTITION BY field_m, uavs, planner ORDER BY ") +
         order + ", run_id) AS r FROM runs) WHERE r = 1 ORDER BY run_id";
     Statement q(db_, sql.c_str());
     while (q.step()) {
       out.push_back(
-          {{std::stod(q.cell(0)), std::stoi(q.cell(1)), std::stoi(q.cell(2)), q.text(3)}, why});
+          {{std::stod(q.cell(0)), std::stoi(q.cell(1)), std::stoi(q.cell(2)), q.text(3), q.text(4)},
+           why});
     }
   };
   pick("crashed_uavs DESC, conflicts DESC", "most crashes");

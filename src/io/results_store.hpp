@@ -37,7 +37,7 @@ class ResultsStore {
   [[nodiscard]] std::size_t run_count() const;
 
   // The stored run of `planner` with the most crashed UAVs (then conflicts) among the largest
-  // UAV count in the smallest field: the kind of failure the thesis shows in Fig. 4.10.
+  // UAV count of the smallest field: the kind of failure the thesis shows in Fig. 4.10.
   [[nodiscard]] std::optional<RunKey> worst_run(const std::string& planner) const;
 
   // For each configuration (field, UAV count, planner): the run with the most crashed UAVs

@@ -137,6 +137,8 @@ FlownRun read_flown_run(std::string_view trace_json, std::string_view source) {
   }
   FlownRun run;
   try {
+    if (trace.contains("field")) run.field_m = trace.at("field").at("size_m").get<double>();
+    if (!(run.field_m > 0.0)) throw InputError(where + ": the field size must be positive");
     for (const auto& u : trace.at("uavs")) {
       FlownTrack track;
       track.id = u.at("id").get<std::string>();

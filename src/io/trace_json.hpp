@@ -24,6 +24,7 @@ struct FlownTrack {
   std::vector<Vec2> position_m;
 };
 struct FlownRun {
+  double field_m = 500.0;  // the side of the square field the run was flown in
   std::vector<FlownTrack> uavs;
   std::vector<CrashEvent> crashes;
 };

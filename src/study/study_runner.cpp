@@ -35,9 +35,8 @@ void run_study(std::span<const RunKey> runs, const StudySpec& spec, const Preset
     try {
       for (std::size_t i = next++; i < runs.size(); i = next++) {
         const RunKey& key = runs[i];
-        RunRecord record{key, scenario_seed(spec.seed, key.scenario), {}};
-        const Scenario scenario =
-            study_scenario(preset, key.field_m, key.uavs, record.scenario_seed);
+        RunRecord record{key, scenario_seed_of(spec, key), {}};
+        const Scenario scenario = scenario_of(spec, preset, key);
         record.metrics =
             simulate(scenario, preset, factory_of(key.planner), {key.planner, false}).metrics;
         const std::lock_guard lock(mutex);

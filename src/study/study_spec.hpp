@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/params.hpp"
@@ -11,6 +12,13 @@
 #include "world/scenario.hpp"
 
 namespace uavca {
+
+// A scenario a study is given rather than draws: a course file of the test bed.
+struct GivenScenario {
+  std::string name;          // as run ids spell it: [a-z0-9-]
+  std::uint64_t digest = 0;  // of the file's bytes: a changed file is another study
+  Scenario scenario;
+};
 
 struct StudySpec {
   std::vector<std::string> planners{"none", "astar-conservative", "astar-aggressive"};
@@ -20,6 +28,9 @@ struct StudySpec {
   std::uint64_t seed = 1;
   std::string preset = "thesis";
   std::vector<ParamOverride> overrides;  // --set, as given
+  // When given, the study's scenarios are these (planners x courses), not the seeded grid:
+  // fields, UAV counts, scenarios and seed do not apply.
+  std::vector<GivenScenario> courses;
 };
 
 // The comparison study (`uavca study --preset compare`): the baseline, the thesis's planners,
@@ -32,13 +43,16 @@ struct RunKey {
   int uavs = 2;
   int scenario = 0;
   std::string planner;
+  std::string course;  // the given scenario's name; empty in a seeded grid
 
-  // e.g. "f0500-n16-s007-astar-conservative": sorts in grid order within a planner.
+  // e.g. "f0500-n16-s007-astar-conservative": sorts in grid order within a planner; a
+  // course's run is "c-<course>-<planner>".
   [[nodiscard]] std::string id() const;
   friend bool operator==(const RunKey&, const RunKey&) = default;
 };
 
-// Every run of the grid in its fixed order: field, UAV count, scenario, planner.
+// Every run of the grid in its fixed order: field, UAV count, scenario, planner; with courses,
+// course (in the given order), planner.
 [[nodiscard]] std::vector<RunKey> enumerate_runs(const StudySpec& spec);
 
 // Shard k of n (1-based k): the runs whose grid index i has i % n == k - 1.
@@ -50,5 +64,13 @@ struct RunKey {
 // Scenario s of a field with `uavs` UAVs: the first `uavs` of the largest draw (SPEC 2 nesting).
 [[nodiscard]] Scenario study_scenario(const Preset& preset, double field_m, int uavs,
                                       std::uint64_t seed);
+
+// What a run of the study flies, and the number that identifies it: the scenario seed, or a
+// given scenario's digest.
+[[nodiscard]] Scenario scenario_of(const StudySpec& spec, const Preset& preset, const RunKey& key);
+[[nodiscard]] std::uint64_t scenario_seed_of(const StudySpec& spec, const RunKey& key);
+
+// A name as run ids spell it: lower case, every character but [a-z0-9] a '-'.
+[[nodiscard]] std::string run_id_name(std::string_view name);
 
 }  // namespace uavca

@@ -208,6 +208,110 @@ TEST_F(Study, EndsWithFiguresAndAReport) {
   EXPECT_TRUE(fs::exists(dir / "figures" / "survival_rate.png"));
 }
 
+// A folder of the test bed's course files: three drawn by the generator and written as courses
+// by `uavca export --format course`, and the head-on course by hand.
+class CourseStudy : public CliTest {
+ protected:
+  std::string make_courses() const {
+    const std::string dir = path("courses");
+    fs::create_directories(dir);
+    for (int seed = 1; seed <= 3; ++seed) {
+      const std::string scenario = path("s" + std::to_string(seed) + ".json");
+      EXPECT_EQ(run("generate --uavs 8 --field 500 --seed " + std::to_string(seed) + " -o " +
+                    quoted(scenario))
+                    .status,
+                0);
+      const CliResult e =
+          run("export " + quoted(scenario) + " --format course --origin 32.6,-85.49 -o " +
+              quoted(dir + "/Drawn " + std::to_string(seed) + ".course"));
+      EXPECT_EQ(e.status, 0) << e.err;
+    }
+    std::ofstream(dir + "/head_on.course") << "# AU_UAV_ROS course\n#\tField size: 500 m\n"
+                                              "#\tNorth-west corner: (32.606573, -85.490356)\n"
+                                              "0 32.604319 -85.489289 30\n"
+                                              "1 32.604319 -85.486080 30\n"
+                                              "0 32.604319 -85.486080 30\n"
+                                              "1 32.604319 -85.489289 30\n";
+    std::ofstream(dir + "/notes.txt") << "not a course\n";
+    return dir;
+  }
+  static constexpr const char* kFlags = " --preset auburn --planners none,sipp --jobs 2";
+};
+
+TEST_F(CourseStudy, EveryCourseIsFlownByEveryPlannerAsSimulateFliesIt) {
+  const std::string dir = make_courses();
+  const CliResult r =
+      run("study --courses " + quoted(dir) + kFlags + " --out " + quoted(path("out")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json study = nlohmann::json::parse(read_all(path("out/study.json")));
+  EXPECT_EQ(study["courses"], nlohmann::json::array({"drawn-1", "drawn-2", "drawn-3", "head-on"}));
+  EXPECT_EQ(study["uavs"], nlohmann::json::array({2, 8}));
+  const std::string runs = read_all(path("out/runs.csv"));
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 4 * 2);
+  // Each stored run is what `simulate` gives on its file.
+  for (const auto& [file, id] :
+       {std::pair{"Drawn 2.course", "drawn-2"}, {"head_on.course", "head-on"}}) {
+    const auto alone = run_json("simulate " + quoted(dir + "/" + file) +
+                                " --preset auburn --planner none,sipp --json");
+    ASSERT_EQ(alone.size(), 2u);
+    for (const auto& one : alone) {
+      const std::string run_id = std::string("c-") + id + "-" + one["planner"].get<std::string>();
+      const auto at = runs.find(run_id + ",");
+      ASSERT_NE(at, std::string::npos) << run_id;
+      const std::string row = runs.substr(at, runs.find('\n', at) - at);
+      char expect[128];
+      std::snprintf(expect, sizeof expect, ",sampled,%d,%d,%d,", one["crashes"].get<int>(),
+                    one["crashed_uavs"].get<int>(), one["conflicts"].get<int>());
+      EXPECT_NE(row.find(expect), std::string::npos) << row << "\nexpected " << expect;
+    }
+  }
+  const std::string report = read_all(path("out/report.md"));
+  EXPECT_NE(report.find("4 courses in all"), std::string::npos);
+  EXPECT_NE(report.find("not the thesis's generated scenarios"), std::string::npos);
+
+  const CliResult again =
+      run("study --courses " + quoted(dir) + kFlags + " --no-report --out " + quoted(path("out")));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("8 already in"), std::string::npos) << again.err;
+}
+
+TEST_F(CourseStudy, AChangedCourseIsAnotherStudy) {
+  const std::string dir = make_courses();
+  const std::string flags = std::string(kFlags) + " --no-report --out " + quoted(path("out"));
+  ASSERT_EQ(run("study --courses " + quoted(dir) + flags).status, 0);
+  std::ofstream(dir + "/head_on.course", std::ios::app) << "# edited\n";
+  const CliResult r = run("study --courses " + quoted(dir) + flags);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("courses.head-on"), std::string::npos) << r.err;
+}
+
+TEST_F(CourseStudy, BadCoursesAndGridFlagsExitTwoWritingNothing) {
+  const std::string dir = make_courses();
+  std::ofstream(dir + "/broken.course") << "# c\n0 32.6 -85.49 30\n1 32.6 -85.49\n";
+  const CliResult broken =
+      run("study --courses " + quoted(dir) + kFlags + " --out " + quoted(path("out")));
+  EXPECT_EQ(broken.status, 2);
+  EXPECT_NE(broken.err.find("broken.course:3: expected 4 fields"), std::string::npos) << broken.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+  fs::remove(dir + "/broken.course");
+  std::ofstream(dir + "/head-on.course") << "# the same run id as head_on.course\n";
+  const CliResult twins =
+      run("study --courses " + quoted(dir) + kFlags + " --out " + quoted(path("out")));
+  EXPECT_EQ(twins.status, 2);
+  EXPECT_NE(twins.err.find("rename one"), std::string::npos) << twins.err;
+  for (const char* flags : {" --uavs 4", " --scenarios 3", " --fields 1000", " --seed 9"}) {
+    const CliResult r =
+        run("study --courses " + quoted(dir) + kFlags + flags + " --out " + quoted(path("out")));
+    EXPECT_EQ(r.status, 2) << flags;
+    EXPECT_NE(r.err.find("does not apply"), std::string::npos) << r.err;
+  }
+  const CliResult empty =
+      run("study --courses " + quoted(path("io")) + " --out " + quoted(path("out")));
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_NE(empty.err.find("holds no .course file"), std::string::npos) << empty.err;
+  EXPECT_FALSE(fs::exists(path("out")));
+}
+
 TEST_F(Study, ReportOfAMissingFolderExitsTwo) {
   const CliResult r = run("report " + quoted(path("nothing-here")));
   EXPECT_EQ(r.status, 2);

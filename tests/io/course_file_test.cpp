@@ -104,5 +104,35 @@ TEST(CourseFile, MalformedLinesAreNamedByNumber) {
   }
 }
 
+TEST(CourseFile, AWrittenCourseReadsBackToTheMillimetre) {
+  Scenario s{{800.0, 5.0}, {}};
+  const Vec2 points[][3] = {{{10, 20}, {400, 790}, {799, 1}}, {{0, 0}, {800, 800}, {123.4, 567.8}}};
+  for (const auto& p : points) {
+    UavMission m;
+    m.id = "uav-" + std::to_string(s.uavs.size());
+    m.start = p[0];
+    m.waypoints = {p[1], p[2]};
+    s.uavs.push_back(m);
+  }
+  const GeoOrigin south_west{-33.9, 151.2};  // far from the test bed: nothing is assumed
+  const std::string text = course_to_text(s, south_west, 50.0);
+  const Course back = parse_course(text, WorldDefaults{}, "w.course");
+  EXPECT_DOUBLE_EQ(back.scenario.field.size_m, 800.0);
+  ASSERT_EQ(back.scenario.uavs.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const UavMission& m = back.scenario.uavs[i];
+    EXPECT_EQ(m.id, std::to_string(i));  // the format numbers its planes
+    EXPECT_NEAR(distance(m.start, s.uavs[i].start), 0.0, 1e-3);
+    ASSERT_EQ(m.waypoints.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_NEAR(distance(m.waypoints[k], s.uavs[i].waypoints[k]), 0.0, 1e-3);
+    }
+  }
+  // The corner in the header is the field's (0, size) on the earth.
+  const LatLon corner = GeoFrame(south_west).to_geodetic({0.0, 800.0});
+  EXPECT_NEAR(back.north_west_lat_deg, corner.lat_deg, 1e-9);
+  EXPECT_NEAR(back.north_west_lon_deg, corner.lon_deg, 1e-9);
+}
+
 }  // namespace
 }  // namespace uavca
