@@ -23,6 +23,31 @@ if(UAVCA_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# AddressSanitizer and UndefinedBehaviorSanitizer, for CI's second pass of the suite (a Debug
+# build): any report aborts the test that made it, so a clean suite means zero reports.
+option(UAVCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(UAVCA_SANITIZE)
+  # -O1 keeps the Debug build's assertions and line numbers but runs the suite's studies about
+  # twice as fast as -O0 under the sanitizers.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# libFuzzer fuzz targets for the readers of untrusted input (fuzz/, run by scripts/fuzz.sh).
+# Clang only; every library is instrumented for coverage and the sanitizers, so the flags are
+# global. A UBSan report aborts, or libFuzzer would not count it as a finding.
+option(UAVCA_FUZZ "Build the libFuzzer fuzz targets (clang only)" OFF)
+if(UAVCA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "UAVCA_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Link-time optimisation in Release: the A* search loop calls into the heuristics and the
 # dangerous grids across modules, and inlining them there makes a re-plan about 20 % faster.
 include(CheckIPOSupported)
@@ -57,4 +82,8 @@ endif()
 if(UAVCA_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(UAVCA_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -39,10 +39,10 @@ void add_generate(CLI::App& app, Action& action) {
       "Write a thesis scenario: each UAV a random start and waypoints one leg apart (thesis 4.1). "
       "The N-UAV scenario of a seed is the first N UAVs of any larger one.");
   cmd->add_option("--uavs", o->uavs, "number of UAVs")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--field", o->field_m, "side of the square field, metres")
-      ->check(CLI::Range(1.0, 1e6))
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random draw")->capture_default_str();
   cmd->add_option("-o,--out", o->out, "scenario file to write (JSON)")->required();

@@ -88,6 +88,7 @@ int run_link(const LinkOptions& o) {
   std::vector<ParamOverride> planner_overrides;
   mavlink::LinkConfig config;
   config.preset = o.run.resolve(&planner_overrides);
+  check_field_limits({o.field_m, config.preset.world.cell_m}, "--field");
   if (!o.origin.empty()) config.origin = parse_origin(o.origin);
   config.field_m = o.field_m;
   config.cell_m = config.preset.world.cell_m;

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "external_script.hpp"
 #include "io/course_folder.hpp"
 #include "io/replay_html.hpp"
@@ -209,7 +210,7 @@ int run_study_command(StudyOptions& o) {
       throw InputError("--uavs: every UAV count must be at least 1, got " + std::to_string(n));
   }
   for (const double f : spec.fields_m) {
-    if (!(f > 0.0) || f > 1e6) throw InputError("--fields: a field size must be in (0, 1e6] m");
+    if (!(f > 0.0)) throw InputError("--fields: a field size must be positive");
   }
   if (spec.scenarios < 1) throw InputError("--scenarios must be at least 1");
   if (!o.courses.empty()) {
@@ -223,6 +224,23 @@ int run_study_command(StudyOptions& o) {
   spec.uav_counts.erase(std::unique(spec.uav_counts.begin(), spec.uav_counts.end()),
                         spec.uav_counts.end());
 
+  // Every configuration within the limits before a run starts (core/limits.hpp), and the
+  // grid itself: its run list is allocated whole.
+  const double grid_runs = spec.courses.empty()
+                               ? double(spec.fields_m.size()) * double(spec.uav_counts.size()) *
+                                     double(spec.scenarios) * double(spec.planners.size())
+                               : double(spec.courses.size()) * double(spec.planners.size());
+  check_limit(Limit::kRuns, grid_runs, "runs in the study");
+  if (spec.courses.empty()) {
+    for (const double f : spec.fields_m) {
+      for (const int n : spec.uav_counts) {
+        check_run_limits(std::size_t(n), {f, preset.world.cell_m}, preset.sim, false);
+      }
+    }
+  }
+  for (const auto& c : spec.courses) {
+    check_run_limits(c.scenario.uavs.size(), c.scenario.field, preset.sim, false);
+  }
   const PlannerFactories factories = configure_planners(spec.planners, planner_overrides);
 
   std::vector<RunKey> runs = enumerate_runs(spec);

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "planners/registry.hpp"
+#include "sim/simulator.hpp"
 
 namespace uavca::app {
 
@@ -25,6 +26,9 @@ Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const 
     }
     planner_overrides->push_back(o);
   }
+  // The parameters' own ranges are what is physically sensible; what the machine can hold is
+  // the limits' to say (core/limits.hpp), with how to raise them.
+  check_run_limits(0, {p.world.field_size_m, p.world.cell_m}, p.sim, false);
   return p;
 }
 

@@ -6,7 +6,7 @@ function(uavca_module name)
   target_link_libraries(uavca_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-uavca_module(core SOURCES core/rng.cpp core/angle.cpp core/params.cpp core/atomic_file.cpp)
+uavca_module(core SOURCES core/rng.cpp core/angle.cpp core/params.cpp core/atomic_file.cpp core/limits.cpp)
 uavca_module(world SOURCES world/field.cpp world/kinematics.cpp world/mission.cpp world/turning_points.cpp world/generator.cpp
              DEPS uavca::core)
 uavca_module(detect SOURCES detect/cpa.cpp detect/conflict_detector.cpp DEPS uavca::world)

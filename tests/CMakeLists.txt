@@ -2,6 +2,14 @@
 # real `uavca` binary. Every test is registered with CTest through gtest_discover_tests.
 include(GoogleTest)
 
+# Under the sanitizers everything runs several times slower; a test's time limit grows with it.
+if(UAVCA_SANITIZE)
+  set(uavca_slowdown 8)
+else()
+  set(uavca_slowdown 1)
+endif()
+math(EXPR uavca_test_timeout "120 * ${uavca_slowdown}")
+
 function(uavca_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -9,11 +17,12 @@ function(uavca_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The mdp planner's policy cache goes into the build folder, never the user's.
   gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 120 ENVIRONMENT "UAVCA_CACHE_DIR=${CMAKE_BINARY_DIR}/cache")
+                       PROPERTIES TIMEOUT ${uavca_test_timeout}
+                       ENVIRONMENT "UAVCA_CACHE_DIR=${CMAKE_BINARY_DIR}/cache")
 endfunction()
 
 uavca_test(uavca_core_test
-  SOURCES core/angle_test.cpp core/rng_test.cpp core/params_test.cpp core/atomic_file_test.cpp
+  SOURCES core/angle_test.cpp core/rng_test.cpp core/params_test.cpp core/atomic_file_test.cpp core/limits_test.cpp
   DEPS uavca::core)
 
 uavca_test(uavca_world_test
@@ -69,18 +78,21 @@ endif()
 # The report script on synthetic data: real PNG and SVG figures, a deterministic report.md, and
 # exit status 2 on bad input (Debian's python with python3-matplotlib).
 add_test(NAME report_selftest COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/report/testdata/selftest.py)
-set_tests_properties(report_selftest PROPERTIES TIMEOUT 300)
+math(EXPR report_selftest_timeout "300 * ${uavca_slowdown}")
+set_tests_properties(report_selftest PROPERTIES TIMEOUT ${report_selftest_timeout})
 
 # The replay viewer in a real browser (headless Chromium through playwright-core); the
 # screenshots stay in the build folder as artifacts.
 add_test(NAME browser_replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_replay.sh $<TARGET_FILE:uavca>
                  ${CMAKE_BINARY_DIR}/artifacts/browser)
-set_tests_properties(browser_replay PROPERTIES TIMEOUT 180)
+math(EXPR browser_replay_timeout "180 * ${uavca_slowdown}")
+set_tests_properties(browser_replay PROPERTIES TIMEOUT ${browser_replay_timeout})
 add_test(NAME browser_replay_large
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_replay.sh $<TARGET_FILE:uavca>
                  ${CMAKE_BINARY_DIR}/artifacts/browser large)
-set_tests_properties(browser_replay_large PROPERTIES TIMEOUT 600)
+math(EXPR browser_replay_large_timeout "600 * ${uavca_slowdown}")
+set_tests_properties(browser_replay_large PROPERTIES TIMEOUT ${browser_replay_large_timeout})
 
 uavca_test(uavca_link_test
   SOURCES link/frame_test.cpp link/messages_test.cpp link/mission_protocol_test.cpp
@@ -93,6 +105,15 @@ target_link_libraries(mavlink_codec_tool PRIVATE uavca::link nlohmann_json::nloh
 add_test(NAME mavlink_cross_check
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/mavlink/cross_check.mjs
                  $<TARGET_FILE:mavlink_codec_tool>)
-set_tests_properties(mavlink_cross_check PROPERTIES TIMEOUT 60)
+math(EXPR mavlink_cross_check_timeout "60 * ${uavca_slowdown}")
+set_tests_properties(mavlink_cross_check PROPERTIES TIMEOUT ${mavlink_cross_check_timeout})
 
 uavca_test(uavca_link_loop_test SOURCES link/loop_test.cpp DEPS uavca::link uavca::planners)
+
+# The fuzz targets' seeds and past findings (fuzz/corpus, fuzz/regressions) replayed through the
+# same target bodies the libFuzzer build runs (scripts/fuzz.sh).
+uavca_test(uavca_fuzz_replay_test
+  SOURCES fuzz/replay_corpus_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/targets.cpp
+  DEPS uavca::io uavca::link)
+target_include_directories(uavca_fuzz_replay_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(uavca_fuzz_replay_test PRIVATE UAVCA_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
+#include "core/params.hpp"
 #include "io/geo_frame.hpp"
 #include "io/scenario_json.hpp"
 
@@ -70,8 +72,10 @@ std::vector<double> numbers_in(std::string_view s) {
       double v = 0.0;
       const char* from = s.data() + i + (c == '+' ? 1 : 0);
       const auto [end, ec] = std::from_chars(from, s.data() + s.size(), v);
-      if (ec == std::errc()) {
-        out.push_back(v);
+      if (ec == std::errc()) out.push_back(v);
+      // A number out of a double's range is skipped whole: read again from each of its digits,
+      // a long run of digits would cost its length squared (a megabyte, minutes).
+      if (ec == std::errc() || ec == std::errc::result_out_of_range) {
         i = std::size_t(end - s.data());
         continue;
       }
@@ -110,6 +114,10 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
           comment.find("northwest corner") != std::string::npos) {
         if (values.size() != 2)
           reader.fail(line_no, "the north-west corner needs a latitude and a longitude");
+        // Off the earth, GeographicLib's frame turns every point into NaN.
+        if (std::abs(values[0]) > 90.0 || std::abs(values[1]) > 180.0) {
+          reader.fail(line_no, "the north-west corner is outside [-90, 90] x [-180, 180]");
+        }
         corner = GeoPoint{values[0], values[1], line_no};
       } else if (comment.find("size") != std::string::npos && !values.empty()) {
         size_m = values.front();
@@ -151,6 +159,7 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
     }
   }
   if (size_m && !(*size_m > 0.0)) reader.fail(line_no, "the field size must be positive");
+  check_limit(Limit::kUavs, double(planes.size()), std::string(source) + ": planes");
 
   Course course;
   if (!corner) {
@@ -178,6 +187,7 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
   // Without a header the field is the bounding box: its larger side, at least a cell.
   const double field_m = size_m ? *size_m : std::max(extent_m, defaults.cell_m);
   course.scenario.field = {field_m, defaults.cell_m};
+  check_field_limits(course.scenario.field, std::string(source) + ": field");
   // The tangent plane bends away from the meridians and parallels by micrometres over a field:
   // a bounding-box point is kept in the field within a millimetre.
   constexpr double kSlack_m = 1e-3;
@@ -194,7 +204,7 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
         std::snprintf(where, sizeof where, "(%.1f, %.1f) m", p.x, p.y);
         reader.fail(planes[i].points[k].line,
                     std::string("point ") + where + " is outside the field (0 to " +
-                        std::to_string(int(field_m)) + " m from its south-west corner)");
+                        format_number(field_m) + " m from its south-west corner)");
       }
       p = {std::clamp(p.x, 0.0, field_m), std::clamp(p.y, 0.0, field_m)};
       if (k == 0) {

@@ -122,8 +122,8 @@ UavMission parse_qgc_wpl(std::string_view text, GeoOrigin origin, std::string_vi
              "field " + std::to_string(i + 1) + " '" + std::string(f[i]) + "' is not a number");
       }
     }
-    const int command = int(v[3]);
-    if (command != kNavWaypoint) continue;
+    // Truncated as a double: a command beyond int's range would make int() undefined.
+    if (std::trunc(v[3]) != kNavWaypoint) continue;
     if (std::abs(v[8]) > 90.0 || std::abs(v[9]) > 180.0) {
       fail(line_no, "latitude or longitude out of range");
     }

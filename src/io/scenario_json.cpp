@@ -10,6 +10,7 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "core/params.hpp"
 
 namespace uavca {
@@ -99,7 +100,7 @@ void only_keys(const Where& where, const std::string& path, const json& object,
     for (auto a : allowed) known = known || a == key;
     if (!known) {
       std::string list;
-      for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (auto a : allowed) list.append(list.empty() ? "" : ", ").append(a);
       where.fail(path.empty() ? key : path + "." + key, "unknown key (allowed: " + list + ")");
     }
   }
@@ -155,9 +156,7 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
   if (scenario.field.cell_m > scenario.field.size_m) {
     where.fail("field.cell_m", "larger than the field");
   }
-  if (scenario.field.size_m / scenario.field.cell_m > 65535.0) {
-    where.fail("field.cell_m", "more than 65535 cells a side");
-  }
+  check_field_limits(scenario.field, std::string(source) + ": field");
 
   UavSpec spec = defaults.uav_spec();
   if (doc.contains("uav")) {
@@ -174,6 +173,7 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
   const json& uavs = doc["uavs"];
   if (!uavs.is_array()) where.fail("uavs", "expected an array, got " + type_name(uavs));
   if (uavs.empty()) where.fail("uavs", "empty: a scenario needs at least one UAV");
+  check_limit(Limit::kUavs, double(uavs.size()), std::string(source) + ": uavs");
 
   std::set<std::string> ids;
   for (std::size_t i = 0; i < uavs.size(); ++i) {

@@ -13,6 +13,13 @@ namespace {
 
 using nlohmann::json;
 
+// Whether a document's "format" is "uavca-trace". Compared as JSON: value("format", "") throws
+// when "format" is not a string.
+bool says_trace(const json& doc) {
+  const auto format = doc.find("format");
+  return format != doc.end() && *format == "uavca-trace";
+}
+
 // Millimetres and millidegrees: finer than anything the simulation resolves, and compact.
 double mm(double v) { return std::round(v * 1000.0) / 1000.0; }
 
@@ -125,14 +132,14 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset, const 
 
 bool is_trace(std::string_view text) {
   const json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
-  return doc.is_object() && doc.value("format", "") == "uavca-trace";
+  return doc.is_object() && says_trace(doc);
 }
 
 FlownRun read_flown_run(std::string_view trace_json, std::string_view source) {
   const std::string where(source);
   const json trace = json::parse(trace_json, nullptr, /*allow_exceptions=*/false);
   if (trace.is_discarded()) throw InputError(where + ": not JSON");
-  if (!trace.is_object() || trace.value("format", "") != "uavca-trace") {
+  if (!trace.is_object() || !says_trace(trace)) {
     throw InputError(where + ": not a uavca trace (no \"format\": \"uavca-trace\")");
   }
   FlownRun run;
@@ -162,7 +169,9 @@ FlownRun read_flown_run(std::string_view trace_json, std::string_view source) {
         e.time_s = c.at("time_s").get<double>();
         e.uav_a = c.at("uav_a").get<std::string>();
         e.uav_b = c.at("uav_b").get<std::string>();
-        e.position_m = {c.at("position_m")[0].get<double>(), c.at("position_m")[1].get<double>()};
+        // at(), not []: a const json's [] does not check the index.
+        e.position_m = {c.at("position_m").at(0).get<double>(),
+                        c.at("position_m").at(1).get<double>()};
         run.crashes.push_back(std::move(e));
       }
     }

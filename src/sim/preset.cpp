@@ -21,7 +21,7 @@ const ParamTable<SimParams>& SimParams::table() {
               "a waypoint is reached only within the acceptance radius, not once passed")
         .flag("start_north", &SimParams::start_north,
               "a UAV with no heading starts north, not toward its first waypoint")
-        .real("max_time_s", &SimParams::max_time_s, "s", 0, 1e6, "a run ends at this time")
+        .real("max_time_s", &SimParams::max_time_s, "s", 0, kUnbounded, "a run ends at this time")
         .real("path_lookahead_m", &SimParams::path_lookahead_m, "m", 0.1, 1e4,
               "pure-pursuit distance along a planned path")
         .integer("trace_danger_steps", &SimParams::trace_danger_steps, "", 0, 100000,
@@ -36,9 +36,9 @@ const ParamTable<SimParams>& SimParams::table() {
 const ParamTable<WorldDefaults>& WorldDefaults::table() {
   static const auto t = [] {
     ParamTable<WorldDefaults> p;
-    p.real("field_size_m", &WorldDefaults::field_size_m, "m", 1, 1e6,
+    p.real("field_size_m", &WorldDefaults::field_size_m, "m", 1, kUnbounded,
            "side of the square field when the scenario leaves it out")
-        .real("cell_m", &WorldDefaults::cell_m, "m", 0.01, 1e4, "side of a grid cell")
+        .real("cell_m", &WorldDefaults::cell_m, "m", 1e-9, 1e4, "side of a grid cell")
         .real("speed_mps", &WorldDefaults::speed_mps, "m/s", 1e-3, 1e4,
               "UAV speed when the scenario leaves it out")
         .real("max_turn_rate_dps", &WorldDefaults::max_turn_rate_dps, "deg/s", 1e-3, 3600,

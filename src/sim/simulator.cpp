@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/angle.hpp"
+#include "core/limits.hpp"
 #include "detect/conflict_detector.hpp"
 #include "sim/autopilot.hpp"
 #include "sim/crash_check.hpp"
@@ -418,8 +419,21 @@ class Run {
 
 }  // namespace
 
+void check_run_limits(std::size_t uavs, const Field& field, const SimParams& sim, bool tracing) {
+  check_limit(Limit::kUavs, double(uavs), "UAVs in the scenario");
+  check_field_limits(field, "the scenario's field");
+  check_limit(Limit::kTimeS, sim.max_time_s, "max_time_s");
+  const double ticks = std::ceil(sim.max_time_s / sim.tick_s);
+  check_limit(Limit::kTicks, ticks, "ticks in a run (max_time_s / tick_s)");
+  if (tracing) {
+    check_limit(Limit::kTraceSamples, ticks * double(uavs),
+                "trace samples (UAVs x ticks, 40 bytes each)");
+  }
+}
+
 RunOutput simulate(const Scenario& scenario, const Preset& preset,
                    const PlannerFactory& make_planner, const SimOptions& options) {
+  check_run_limits(scenario.uavs.size(), scenario.field, preset.sim, options.record_trace);
   return Run(scenario, preset, make_planner, options).run();
 }
 

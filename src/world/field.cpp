@@ -2,8 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "core/limits.hpp"
 
 namespace uavca {
+
+void check_field_limits(const Field& field, std::string_view what) {
+  std::string size(what), cells(what);
+  check_limit(Limit::kFieldM, field.size_m, size.append(" size (m)"));
+  check_limit(Limit::kCellsPerSide, std::ceil(field.size_m / field.cell_m),
+              cells.append(" cells per side (size / cell_m)"));
+}
 
 bool Field::contains(Vec2 p) const {
   return p.x >= 0.0 && p.y >= 0.0 && p.x <= size_m && p.y <= size_m;

@@ -3,6 +3,7 @@
 // south-west corner is (0, 0), x east, y north.
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "core/vec2.hpp"
 
@@ -32,5 +33,9 @@ struct Field {
   // Keeps a point inside the field.
   [[nodiscard]] Vec2 clamp(Vec2 p) const;
 };
+
+// Refuses a field beyond the limits in force (core/limits.hpp): too large a side, or more cells
+// on a side than grid coordinates can hold. `what` names the field in the message.
+void check_field_limits(const Field& field, std::string_view what);
 
 }  // namespace uavca

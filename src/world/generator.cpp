@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/angle.hpp"
+#include "core/limits.hpp"
 #include "core/rng.hpp"
 
 namespace uavca {
@@ -47,6 +48,8 @@ bool inside(Vec2 p, double lo, double hi) {
 
 Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_count,
                            std::uint64_t seed, const GeneratorParams& params) {
+  check_limit(Limit::kUavs, double(uav_count), "UAVs to generate");
+  check_field_limits(field, "the field");
   Rng rng(seed);
   Scenario scenario{field, {}};
   // A margin wider than half the field would leave nowhere to draw; shrink it.

@@ -163,5 +163,46 @@ TEST_F(BadUsage, GenerateArgumentsExitTwoAndWriteNothing) {
   EXPECT_TRUE(files().empty());
 }
 
+// Inputs that would allocate or loop until the machine dies are refused before anything is
+// allocated, with the limit and how to raise it (core/limits.hpp).
+TEST_F(BadUsage, InputsThatWouldExhaustTheMachineAreRefusedUpFront) {
+  const std::string s = write("s.json", kHeadOn);
+  const std::string huge = write("huge.json", R"({"field":{"size_m":1e9},"uavs":[)"
+                                              R"({"id":"a","start":[1,1],"waypoints":[[9,9]]}]})");
+  struct Case {
+    std::string args;
+    std::string names;
+  };
+  const Case cases[] = {
+      {"generate --uavs 1000000 --field 500 -o " + quoted(path("g.json")),
+       "1000000 is over the limit of 100000 (uavs; raise it with UAVCA_LIMITS=uavs=1000000)"},
+      {"generate --uavs 4 --field 1e9 -o " + quoted(path("g.json")), "UAVCA_LIMITS=field_m="},
+      {"simulate " + quoted(s) + " --set cell_m=1e-6 --trace " + quoted(path("t.json")),
+       "cells_per_side; the grid planners key a cell in 16 bits"},
+      {"simulate " + quoted(s) + " --set max_time_s=1e7 --trace " + quoted(path("t.json")),
+       "UAVCA_LIMITS=time_s="},
+      {"simulate " + quoted(s) + " --set tick_s=0.001 --set max_time_s=1e6", "UAVCA_LIMITS=ticks="},
+      {"simulate " + quoted(huge) + " --trace " + quoted(path("t.json")), "huge.json: field size"},
+      {"detect " + quoted(huge), "UAVCA_LIMITS=field_m="},
+      {"study --uavs 1000000 --scenarios 1 --out " + quoted(path("study")),
+       "UAVCA_LIMITS=uavs=1000000"},
+      {"study --scenarios 100000000 --out " + quoted(path("study")), "UAVCA_LIMITS=runs="},
+      {"study --fields 1e9 --out " + quoted(path("study")), "UAVCA_LIMITS=field_m="},
+  };
+  for (const auto& c : cases) expect_usage_error(c.args, c.names);
+  EXPECT_EQ(files(), (std::vector<std::string>{"huge.json", "s.json"}));
+
+  // $UAVCA_LIMITS lowers and raises them; a malformed one is named.
+  const CliResult lowered = run_with_env("UAVCA_LIMITS=uavs=1 ", "simulate " + quoted(s));
+  EXPECT_EQ(lowered.status, 2);
+  EXPECT_NE(lowered.err.find("2 is over the limit of 1"), std::string::npos) << lowered.err;
+  const CliResult raised =
+      run_with_env("UAVCA_LIMITS=time_s=2e7 ", "simulate " + quoted(s) + " --set max_time_s=1e7");
+  EXPECT_EQ(raised.status, 0) << raised.err;
+  const CliResult bad = run_with_env("UAVCA_LIMITS=uavs ", "simulate " + quoted(s));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("UAVCA_LIMITS"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace uavca::e2e
