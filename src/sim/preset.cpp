@@ -72,7 +72,7 @@ std::vector<ParamInfo> Preset::describe() const {
   return all;
 }
 
-std::vector<std::string> preset_names() { return {"thesis", "compare", "auburn"}; }
+std::vector<std::string> preset_names() { return {"thesis", "compare", "auburn", "airspace"}; }
 
 Preset preset_by_name(std::string_view name) {
   if (name == "thesis") return Preset{};
@@ -111,7 +111,18 @@ Preset preset_by_name(std::string_view name) {
     p.detect.alert_range_m = p.detect.lookahead_s * p.world.speed_mps;
     return p;
   }
-  throw InputError("unknown preset '" + std::string(name) + "' (known: thesis, compare, auburn)");
+  // Large airspaces (issue 8): the thesis's UAVs (5 m/s, 22 deg/s) and its world, with legs of
+  // 500 m to 2 km, so that thousands of UAVs fly long missions across a field of kilometres
+  // (`uavca generate --preset airspace --uavs 10000 --field 20000`).
+  if (name == "airspace") {
+    Preset p;
+    p.name = "airspace";
+    p.generator.leg_m = 500.0;
+    p.generator.leg_max_m = 2000.0;
+    return p;
+  }
+  throw InputError("unknown preset '" + std::string(name) +
+                   "' (known: thesis, compare, auburn, airspace)");
 }
 
 }  // namespace uavca

@@ -15,6 +15,8 @@ const ParamTable<GeneratorParams>& GeneratorParams::table() {
   static const auto t = [] {
     ParamTable<GeneratorParams> p;
     p.real("leg_m", &GeneratorParams::leg_m, "m", 1, 1e5, "distance from a waypoint to the next")
+        .real("leg_max_m", &GeneratorParams::leg_max_m, "m", 0, 1e6,
+              "above leg_m, each leg is drawn uniformly from [leg_m, leg_max_m]")
         .integer("waypoints_per_uav", &GeneratorParams::waypoints_per_uav, "", 1, 1000,
                  "waypoints in each generated mission")
         .integer("direction_tries", &GeneratorParams::direction_tries, "", 1, 1000,
@@ -90,17 +92,20 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
         .push_back(uav.start);
     Vec2 from = uav.start;
     for (int w = 0; w < params.waypoints_per_uav; ++w) {
+      const double leg = params.leg_max_m > params.leg_m
+                             ? rng.uniform(params.leg_m, params.leg_max_m)
+                             : params.leg_m;
       Vec2 next = from;
       bool found = false;
       for (int t = 0; t < params.direction_tries && !found; ++t) {
-        next = to_mm(from + heading_unit(rng.uniform(0.0, 2.0 * kPi)) * params.leg_m);
+        next = to_mm(from + heading_unit(rng.uniform(0.0, 2.0 * kPi)) * leg);
         found = inside(next, lo, hi);
       }
       if (!found) {
         // Every random direction left the field: head for the centre, which always stays in.
         const Vec2 to_centre = centre - from;
         const double d = norm(to_centre);
-        next = to_mm(d > params.leg_m ? from + to_centre * (params.leg_m / d) : centre);
+        next = to_mm(d > leg ? from + to_centre * (leg / d) : centre);
       }
       uav.waypoints.push_back(next);
       from = next;

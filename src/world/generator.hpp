@@ -12,6 +12,10 @@ namespace uavca {
 
 struct GeneratorParams {
   double leg_m = 50.0;
+  // Above leg_m, each leg's length is drawn uniformly from [leg_m, leg_max_m]: the large
+  // airspaces' 500 m to 2 km legs. At or below it, every leg is leg_m and the draw is the
+  // thesis's, unchanged.
+  double leg_max_m = 0.0;
   int waypoints_per_uav = 4;
   int direction_tries = 7;
   // Starts and waypoints are kept this far inside the field: a UAV reaching a waypoint at the

@@ -160,6 +160,8 @@ TEST_F(BadUsage, GenerateArgumentsExitTwoAndWriteNothing) {
   expect_usage_error("generate --uavs 4 --field 500 --seed abc -o " + out);
   expect_usage_error("generate --uavs 4 --field 500 --set leg_m=0 -o " + out, "leg_m");
   expect_usage_error("generate --uavs 4 --field 500 --set alpha=1 -o " + out, "alpha");
+  expect_usage_error("generate --uavs 4 --field 500 --density 64 -o " + out, "--density");
+  expect_usage_error("generate --uavs 4 --density 0 -o " + out, "--density");
   EXPECT_TRUE(files().empty());
 }
 

@@ -47,6 +47,17 @@ TEST_F(Cli, GeneratedFileIsAScenarioTheSimulatorReads) {
   EXPECT_EQ(d["pairs"], 28);
 }
 
+TEST_F(Cli, GenerateSizesALargeAirspaceByItsDensity) {
+  const std::string out = path("air.json");
+  const CliResult r =
+      run("generate --preset airspace --uavs 400 --density 64 --seed 2 -o " + quoted(out));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto s = nlohmann::json::parse(read_all(out));
+  // 400 UAVs at the thesis's 64 per km2 (16 in 500 m): a side of 2.5 km.
+  EXPECT_EQ(s["field"]["size_m"], 2500.0);
+  EXPECT_EQ(s["uavs"].size(), 400u);
+}
+
 TEST_F(Cli, PlannersListsTheNamesAndParameters) {
   const CliResult r = run("planners");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -162,6 +163,40 @@ TEST(Generator, TinyFieldFallsBackToTheCentre) {
     EXPECT_LE(u.start.x, 30.0);
     for (const Vec2 wp : u.waypoints) EXPECT_EQ(wp, (Vec2{20.0, 20.0}));
   }
+}
+
+// The large airspaces' generator (issue 8): legs of 500 m to 2 km across 20 km, still nested.
+TEST(Generator, LargeAirspaceLegsSpanTheirRangeAndStayNested) {
+  GeneratorParams params;
+  params.leg_m = 500.0;
+  params.leg_max_m = 2000.0;
+  const Field field{20000.0, 5.0};
+  const Scenario big = generate_scenario(field, UavSpec{}, 400, 7, params);
+  const Scenario small = generate_scenario(field, UavSpec{}, 100, 7, params);
+  for (std::size_t i = 0; i < small.uavs.size(); ++i) expect_same_uav(small.uavs[i], big.uavs[i]);
+  double shortest = 1e9, longest = 0.0;
+  for (const auto& u : big.uavs) {
+    Vec2 from = u.start;
+    for (const Vec2 w : u.waypoints) {
+      const double leg = distance(from, w);
+      EXPECT_TRUE(field.contains(w));
+      // A millimetre either way: points are kept to the millimetre.
+      EXPECT_GE(leg, 500.0 - 2e-3);
+      EXPECT_LE(leg, 2000.0 + 2e-3);
+      shortest = std::min(shortest, leg);
+      longest = std::max(longest, leg);
+      from = w;
+    }
+  }
+  EXPECT_LT(shortest, 600.0);
+  EXPECT_GT(longest, 1900.0);
+  // At or below leg_m, leg_max_m changes nothing: the thesis's draw is the thesis's.
+  GeneratorParams thesis;
+  GeneratorParams same = thesis;
+  same.leg_max_m = thesis.leg_m;
+  const Scenario a = generate_scenario({500.0, 5.0}, UavSpec{}, 16, 3, thesis);
+  const Scenario b = generate_scenario({500.0, 5.0}, UavSpec{}, 16, 3, same);
+  for (std::size_t i = 0; i < a.uavs.size(); ++i) expect_same_uav(a.uavs[i], b.uavs[i]);
 }
 
 TEST(GeneratorParams, TableRejectsBadValues) {
