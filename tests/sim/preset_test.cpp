@@ -27,8 +27,22 @@ TEST(Preset, ThesisIsTheDefault) {
   EXPECT_EQ(p.generator.leg_m, 50.0);
   EXPECT_EQ(p.generator.waypoints_per_uav, 4);
   EXPECT_EQ(p.generator.direction_tries, 7);
-  EXPECT_EQ(preset_names(), (std::vector<std::string>{"thesis", "compare", "auburn"}));
+  EXPECT_EQ(preset_names(), (std::vector<std::string>{"thesis", "compare", "auburn", "airspace"}));
   EXPECT_THROW((void)preset_by_name("thesis2"), InputError);
+}
+
+// The large airspaces fly the thesis's world; only their legs are longer (500 m to 2 km).
+TEST(Preset, AirspaceIsTheThesisWorldWithLongLegs) {
+  const Preset p = preset_by_name("airspace");
+  EXPECT_EQ(p.name, "airspace");
+  EXPECT_EQ(p.generator.leg_m, 500.0);
+  EXPECT_EQ(p.generator.leg_max_m, 2000.0);
+  const auto a = p.describe(), b = preset_by_name("thesis").describe();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].name == "leg_m" || a[i].name == "leg_max_m") continue;
+    EXPECT_EQ(a[i].value, b[i].value) << a[i].name;
+  }
 }
 
 TEST(Preset, CompareFliesTheThesisWorld) {
