@@ -3,25 +3,12 @@
 #include <algorithm>
 #include <map>
 
+#include "core/digest.hpp"
 #include "core/error.hpp"
 #include "io/course_file.hpp"
 #include "io/scenario_json.hpp"
 
 namespace uavca {
-namespace {
-
-// FNV-1a, 64 bits: a changed course is a different study, and the store must see it.
-std::uint64_t digest_of(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-}  // namespace
-
 std::vector<GivenScenario> read_course_folder(const std::filesystem::path& dir,
                                               const WorldDefaults& defaults) {
   namespace fs = std::filesystem;
@@ -52,7 +39,7 @@ std::vector<GivenScenario> read_course_folder(const std::filesystem::path& dir,
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::string text = read_text_file(files[i]);
-    courses[i].digest = digest_of(text);
+    courses[i].digest = fnv1a(text);  // a changed course is a different study
     courses[i].scenario = parse_course(text, defaults, files[i].string()).scenario;
   }
   return courses;

@@ -16,22 +16,12 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
+#include "core/digest.hpp"
 #include "core/error.hpp"
 
 namespace uavca {
 namespace fs = std::filesystem;
 namespace {
-
-constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
-constexpr std::uint64_t kFnvPrime = 0x100000001b3ULL;
-
-std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = kFnvOffset) {
-  for (const char c : bytes) {
-    h ^= std::uint8_t(c);
-    h *= kFnvPrime;
-  }
-  return h;
-}
 
 // Little-endian whatever the host: bytes are assembled by shifts.
 class Writer {
