@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "check/trace_check.hpp"
 #include "commands.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -35,6 +36,7 @@ struct StudyOptions {
   std::string shard;    // "K/N"
   std::string courses;  // a folder of course files: the study's scenarios
   bool report = true;
+  bool check = false;  // every run re-checked from its trace by the independent checker
   RunOptions run;
   // What the command line gave, so that a study preset fills in only the rest.
   bool planners_given = false, uavs_given = false, out_given = false;
@@ -48,6 +50,33 @@ std::pair<int, int> parse_shard(const std::string& text) {
     throw InputError("--shard expects K/N with 1 <= K <= N, got '" + text + "'");
   }
   return {k, n};
+}
+
+// A run whose trace the independent checker (src/check) disagrees with: the study stops.
+class CheckFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// `--check`: the run's trace, kept in memory, checked from its samples; throws CheckFailed
+// naming the run and every disagreement. Called on the worker threads: it shares nothing.
+void check_traced_run(const RunKey& key, const Scenario& scenario, const Preset& preset,
+                      const RunOutput& run) {
+  const std::string id = key.id();
+  const TraceCheck check =
+      check_trace_text(trace_to_json(scenario, preset, run.metrics, *run.trace), "run " + id);
+  if (check.agrees()) return;
+  std::string what = "run " + id + ": the checker disagrees with the simulator (" +
+                     std::to_string(check.disagreements.size()) + "):";
+  for (const Disagreement& d : check.disagreements) what += "\n  " + to_text(d);
+  throw CheckFailed(what);
+}
+
+std::function<void(const RunKey&, const Scenario&, const RunOutput&)> check_hook(
+    const Preset& preset) {
+  return [&preset](const RunKey& key, const Scenario& scenario, const RunOutput& run) {
+    check_traced_run(key, scenario, preset, run);
+  };
 }
 
 // What gives a stored run its meaning besides its key: a store holds runs of one setting only.
@@ -281,6 +310,7 @@ int run_study_command(StudyOptions& o) {
     try {
       StudyCallbacks callbacks;
       callbacks.on_batch = [&](std::vector<RunRecord>&& batch) { ranks.send(batch); };
+      if (o.check) callbacks.inspect_traced_run = check_hook(preset);
       run_study(mine, spec, preset, factories, o.jobs, callbacks);
       ranks.send_done();
     } catch (...) {
@@ -312,9 +342,14 @@ int run_study_command(StudyOptions& o) {
       ranks.receive(keep, false);
       report_progress();
     };
+    if (o.check) callbacks.inspect_traced_run = check_hook(preset);
     run_study(mine, spec, preset, factories, o.jobs, callbacks);
     ranks.receive(keep, true);
     if (ranks.size() > 1) report_progress();
+  } catch (const CheckFailed& e) {
+    ranks.abort_all(1);
+    std::fprintf(stderr, "\nstudy --check: %s\n", e.what());
+    return 1;
   } catch (...) {
     ranks.abort_all(1);
     throw;
@@ -387,6 +422,10 @@ void add_study(CLI::App& app, Action& action) {
   cmd->add_option("--shard", o->shard,
                   "run only shard K of N (K/N) of the grid, for batch systems");
   cmd->add_flag("!--no-report", o->report, "skip the figures and report.md");
+  cmd->add_flag("--check", o->check,
+                "fly every run with its trace (kept in memory) and re-check it with the "
+                "independent checker (as `uavca check`); a disagreement stops the study with "
+                "exit status 1, naming the run and the disagreements");
   o->run.add_to(*cmd);
   cmd->callback([o, cmd, &action] {
     o->planners_given = cmd->count("--planners") > 0;

@@ -18,5 +18,6 @@ void add_replay(CLI::App& app, Action& action);     // `replay` and `plot-run`
 void add_mdp_solve(CLI::App& app, Action& action);  // `mdp-solve`
 void add_export(CLI::App& app, Action& action);     // `export` and `import`
 void add_link(CLI::App& app, Action& action);       // `link` and `sitl`
+void add_check(CLI::App& app, Action& action);      // `check`
 
 }  // namespace uavca::app

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   uavca::app::add_mdp_solve(app, action);
   uavca::app::add_export(app, action);
   uavca::app::add_link(app, action);
+  uavca::app::add_check(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,7 +9,7 @@ endfunction()
 uavca_module(core SOURCES core/rng.cpp core/angle.cpp core/params.cpp core/atomic_file.cpp core/limits.cpp)
 uavca_module(world SOURCES world/field.cpp world/kinematics.cpp world/mission.cpp world/turning_points.cpp world/generator.cpp
              DEPS uavca::core)
-uavca_module(detect SOURCES detect/cpa.cpp detect/conflict_detector.cpp DEPS uavca::world)
+uavca_module(detect SOURCES detect/cpa.cpp detect/conflict_detector.cpp detect/spatial_grid.cpp DEPS uavca::world)
 uavca_module(plan SOURCES plan/planner.cpp plan/intent.cpp plan/heading_path.cpp DEPS uavca::detect)
 uavca_module(planner_none SOURCES planners/none/straight_planner.cpp DEPS uavca::plan)
 uavca_module(planner_milp SOURCES planners/milp/milp_params.cpp planners/milp/cbc_solve.cpp planners/milp/horizon_model.cpp planners/milp/manoeuvres.cpp planners/milp/joint_plan.cpp planners/milp/milp_planner.cpp DEPS uavca::plan PkgConfig::CBC)
@@ -36,6 +36,7 @@ uavca_module(sim SOURCES sim/guidance.cpp sim/autopilot.cpp sim/crash_check.cpp 
 uavca_module(link SOURCES link/frame.cpp link/messages.cpp link/udp.cpp link/mission_protocol.cpp link/mission_items.cpp
              link/avoidance_link.cpp link/simulated_fleet.cpp
              DEPS uavca::sim PkgConfig::GEOGRAPHICLIB)
+uavca_module(check SOURCES check/trace_check.cpp DEPS uavca::core nlohmann_json::nlohmann_json)
 uavca_module(study SOURCES study/study_spec.cpp study/study_runner.cpp DEPS uavca::sim Threads::Threads)
 # The replay viewer's template is compiled in, so a replay needs nothing beside the binary.
 # Reading it is not a dependency by itself: without this, an edited viewer would not be rebuilt.

@@ -31,7 +31,7 @@ uavca_test(uavca_world_test
   DEPS uavca::world)
 
 uavca_test(uavca_detect_test
-  SOURCES detect/cpa_test.cpp detect/conflict_detector_test.cpp
+  SOURCES detect/cpa_test.cpp detect/conflict_detector_test.cpp detect/spatial_grid_test.cpp
   DEPS uavca::detect)
 
 uavca_test(uavca_planners_test
@@ -50,14 +50,14 @@ uavca_test(uavca_dsas_test SOURCES planners/dsas/dsas_planner_test.cpp DEPS uavc
 uavca_test(uavca_mdp_test SOURCES planners/mdp/encounter_model_test.cpp planners/mdp/value_iteration_test.cpp planners/mdp/policy_file_test.cpp planners/mdp/mdp_planner_test.cpp planners/mdp/encounters_test.cpp DEPS uavca::planner_mdp uavca::sim)
 uavca_test(uavca_orca_test SOURCES planners/orca/orca_half_plane_test.cpp planners/orca/linear_program_test.cpp planners/orca/neighbor_index_test.cpp planners/orca/fixed_wing_test.cpp planners/orca/orca_planner_test.cpp planners/orca/encounters_test.cpp DEPS uavca::planner_orca uavca::sim)
 uavca_test(uavca_pca_test SOURCES planners/pca/miss_vector_resolution_test.cpp planners/pca/pca_planner_test.cpp planners/pca/encounters_test.cpp DEPS uavca::planner_pca uavca::sim)
-uavca_test(uavca_sipp_test SOURCES planners/sipp/moving_obstacle_test.cpp planners/sipp/safe_intervals_test.cpp planners/sipp/kinematic_lattice_test.cpp planners/sipp/sipp_search_test.cpp planners/sipp/sipp_planner_test.cpp DEPS uavca::planner_sipp uavca::sim)
+uavca_test(uavca_sipp_test SOURCES planners/sipp/moving_obstacle_test.cpp planners/sipp/safe_intervals_test.cpp planners/sipp/kinematic_lattice_test.cpp planners/sipp/sipp_search_test.cpp planners/sipp/sipp_planner_test.cpp planners/sipp/obstacle_index_test.cpp DEPS uavca::planner_sipp uavca::sim)
 uavca_test(uavca_cooperative_test SOURCES planners/cooperative/cooperative_planner_test.cpp planners/cooperative/cooperative_simulation_test.cpp DEPS uavca::planner_cooperative uavca::sim)
 
 uavca_test(uavca_sim_test
   SOURCES sim/crash_check_test.cpp sim/simulator_test.cpp sim/simulator_properties_test.cpp
           sim/preset_test.cpp sim/metrics_test.cpp sim/acceptance_test.cpp
           sim/comparison_acceptance_test.cpp sim/intent_acceptance_test.cpp
-          sim/auburn_preset_test.cpp
+          sim/auburn_preset_test.cpp sim/tick_pairs_test.cpp
   DEPS uavca::sim uavca::planners uavca::study)
 
 uavca_test(uavca_io_test
@@ -117,3 +117,14 @@ uavca_test(uavca_fuzz_replay_test
   DEPS uavca::io uavca::link)
 target_include_directories(uavca_fuzz_replay_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(uavca_fuzz_replay_test PRIVATE UAVCA_FUZZ_DIR="${PROJECT_SOURCE_DIR}/fuzz")
+
+# The independent checker of runs, against the simulator. The checker itself may link only
+# uavca::core and the JSON library: it must share nothing with sim, detect or plan.
+get_target_property(uavca_check_links uavca_check LINK_LIBRARIES)
+if(NOT uavca_check_links STREQUAL "uavca::core;nlohmann_json::nlohmann_json")
+  message(FATAL_ERROR "uavca_check links ${uavca_check_links}: only uavca::core and nlohmann_json")
+endif()
+uavca_test(uavca_check_test
+  SOURCES check/trace_check_test.cpp
+  DEPS uavca::check uavca::io uavca::planners)
+target_compile_definitions(uavca_check_test PRIVATE UAVCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

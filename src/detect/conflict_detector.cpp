@@ -1,5 +1,9 @@
 #include "detect/conflict_detector.hpp"
 
+#include <algorithm>
+
+#include "detect/spatial_grid.hpp"
+
 namespace uavca {
 
 const ParamTable<DetectParams>& DetectParams::table() {
@@ -26,19 +30,28 @@ bool predicts_conflict(const ClosestApproach& cpa, const DetectParams& params) {
          cpa.miss_distance_m < params.conflict_distance_m;
 }
 
+namespace {
+
+PairPrediction predict_pair(std::span<const Track> tracks, std::size_t own, std::size_t intruder,
+                            const DetectParams& params) {
+  PairPrediction p;
+  p.own = own;
+  p.intruder = intruder;
+  p.cpa = closest_approach(tracks[own], tracks[intruder]);
+  p.conflict = predicts_conflict(p.cpa, params);
+  p.in_alert = p.cpa.range_m <= params.alert_range_m;
+  return p;
+}
+
+}  // namespace
+
 std::vector<PairPrediction> predict_pairs(std::span<const Track> tracks,
                                           const DetectParams& params) {
   std::vector<PairPrediction> out;
   if (tracks.size() > 1) out.reserve(tracks.size() * (tracks.size() - 1) / 2);
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     for (std::size_t j = i + 1; j < tracks.size(); ++j) {
-      PairPrediction p;
-      p.own = i;
-      p.intruder = j;
-      p.cpa = closest_approach(tracks[i], tracks[j]);
-      p.conflict = predicts_conflict(p.cpa, params);
-      p.in_alert = p.cpa.range_m <= params.alert_range_m;
-      out.push_back(p);
+      out.push_back(predict_pair(tracks, i, j, params));
     }
   }
   return out;
@@ -69,8 +82,15 @@ AlertPicture alert_picture(std::span<const Track> tracks, const DetectParams& pa
   AlertPicture out;
   out.threat.assign(tracks.size(), 0);
   out.in_alert.resize(tracks.size());
-  // Pairs come in (own, intruder) index order, so each list is in index order.
-  for (const auto& p : predict_pairs(tracks, params)) {
+  // Broad phase: only a pair within the alert range (or the conflict distance, if that is
+  // wider) can count, so only those pairs are predicted. They come sorted (own, intruder) in
+  // index order, as from predict_pairs, so each list is in index order and every result is the
+  // all-pairs loop's.
+  std::vector<Vec2> positions(tracks.size());
+  for (std::size_t i = 0; i < tracks.size(); ++i) positions[i] = tracks[i].position_m;
+  const double reach_m = std::max(params.alert_range_m, params.conflict_distance_m);
+  for (const IndexPair pair : pairs_within(positions, reach_m)) {
+    const PairPrediction p = predict_pair(tracks, pair.first, pair.second, params);
     if (p.cpa.range_m < params.conflict_distance_m) ++out.conflicts;
     if (!p.in_alert) continue;
     out.in_alert[p.own].push_back(p.intruder);

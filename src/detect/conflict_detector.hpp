@@ -48,6 +48,9 @@ struct AlertPicture {
   int conflicts = 0;  // pairs whose closest approach comes within the conflict distance
 };
 
+// Predicts only the pairs within the alert range (or the conflict distance, if wider), found
+// by the broad phase (detect/spatial_grid.hpp): about linear in the tracks, and exactly what
+// predicting every pair gives.
 [[nodiscard]] AlertPicture alert_picture(std::span<const Track> tracks, const DetectParams& params);
 
 // The avoidance state of one UAV over time: the 35 s hold of thesis 3.3.

@@ -2,7 +2,11 @@
 // Crashes found between samples (SPEC 5): two UAVs closing at 10 m/s move 1 m toward each other
 // every 0.1 s tick and can pass through each other between samples, so the check is the
 // closest approach of their motions over the tick, not their distance at its ends.
+#include <span>
+#include <vector>
+
 #include "core/vec2.hpp"
+#include "detect/spatial_grid.hpp"
 #include "sim/sim_params.hpp"
 
 namespace uavca {
@@ -14,5 +18,28 @@ namespace uavca {
 // How close two UAVs came over a tick as `rule` measures it: at its end (kSampled), else over
 // the whole tick.
 [[nodiscard]] double separation_over_tick(CrashRule rule, Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
+
+// A pair of UAVs and how close they came over a tick (separation_over_tick).
+struct PairSeparation {
+  IndexPair pair;
+  double separation_m = 0.0;
+};
+
+// Every pair (i < j, sorted by i, then j) of UAVs flying from start_m[k] to end_m[k] whose
+// separation over the tick, as `rule` measures it, is below reach_m, with it: what a loop over
+// all pairs keeping those below reach_m gives, in the same order. The broad phase looks for
+// pairs within reach_m at the tick's end, widened by twice the farthest any UAV moved (the
+// separation over the tick is never less than the end distance minus both movements).
+// reach_m >= 0 and finite; start_m and end_m the same length.
+[[nodiscard]] std::vector<PairSeparation> pairs_closer_than(CrashRule rule,
+                                                            std::span<const Vec2> start_m,
+                                                            std::span<const Vec2> end_m,
+                                                            double reach_m);
+
+// The least separation over the tick of any pair of the UAVs (infinity for fewer than two),
+// exactly the minimum over all pairs: the broad phase with a reach starting at first_reach_m
+// (> 0) and growing until the closest pair lies inside it.
+[[nodiscard]] double least_separation(CrashRule rule, std::span<const Vec2> start_m,
+                                      std::span<const Vec2> end_m, double first_reach_m);
 
 }  // namespace uavca

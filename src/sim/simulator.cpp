@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <tuple>
+#include <utility>
 
 #include "core/angle.hpp"
 #include "core/limits.hpp"
@@ -247,24 +249,56 @@ class Run {
     return out;
   }
 
+  // The cell rule's crashes: two UAVs in one cell, or two that swapped cells since the last
+  // step. Rather than testing every pair, the airborne UAVs are sorted by (cell, index) and by
+  // (last cell, cell, index): a cell's UAVs are then one run of the first list, and the UAVs
+  // that moved from cell B to cell A one run of the second, to be matched with each that moved
+  // from A to B. The pairs are then taken in the all-pairs loop's order.
   void cell_crashes(double now) {
     const Field& field = scenario_.field;
-    std::vector<std::size_t> hit;
+    struct Moved {
+      Cell from;
+      Cell to;
+      std::size_t index = 0;
+    };
+    const auto key = [](Cell c) { return std::pair(c.ix, c.iy); };
+    const auto moved_less = [&](const Moved& a, const Moved& b) {
+      return std::tuple(key(a.from), key(a.to), a.index) <
+             std::tuple(key(b.from), key(b.to), b.index);
+    };
+    std::vector<Moved> now_cells;
+    std::vector<Moved> moves;
     for (std::size_t i = 0; i < flights_.size(); ++i) {
-      for (std::size_t j = i + 1; j < flights_.size(); ++j) {
-        const Flight& a = flights_[i];
-        const Flight& b = flights_[j];
-        if (!a.airborne || !b.airborne) continue;
-        const Cell ca = field.cell_of(a.pose().position);
-        const Cell cb = field.cell_of(b.pose().position);
-        const bool same = ca == cb;
-        const bool swapped = ca == b.cell_at_last_step && cb == a.cell_at_last_step && !(ca == cb);
-        if (same || swapped) {
-          add_crash(now, i, j, distance(a.pose().position, b.pose().position));
-          hit.push_back(i);
-          hit.push_back(j);
-        }
+      const Flight& f = flights_[i];
+      if (!f.airborne) continue;
+      const Cell c = field.cell_of(f.pose().position);
+      now_cells.push_back({c, c, i});
+      if (!(c == f.cell_at_last_step)) moves.push_back({f.cell_at_last_step, c, i});
+    }
+    std::sort(now_cells.begin(), now_cells.end(), moved_less);
+    std::sort(moves.begin(), moves.end(), moved_less);
+
+    std::vector<IndexPair> pairs;
+    for (std::size_t a = 0; a < now_cells.size(); ++a) {
+      for (std::size_t b = a + 1; b < now_cells.size() && now_cells[b].to == now_cells[a].to; ++b) {
+        pairs.push_back({now_cells[a].index, now_cells[b].index});
       }
+    }
+    for (const Moved& m : moves) {
+      // Those that moved the other way: from m's cell to its last one.
+      const Moved reverse{m.to, m.from, 0};
+      for (auto it = std::lower_bound(moves.begin(), moves.end(), reverse, moved_less);
+           it != moves.end() && it->from == m.to && it->to == m.from; ++it) {
+        if (m.index < it->index) pairs.push_back({m.index, it->index});
+      }
+    }
+    std::sort(pairs.begin(), pairs.end());
+
+    std::vector<std::size_t> hit;
+    for (const auto [i, j] : pairs) {
+      add_crash(now, i, j, distance(flights_[i].pose().position, flights_[j].pose().position));
+      hit.push_back(i);
+      hit.push_back(j);
     }
     remove_crashed(hit, now);
   }
@@ -296,16 +330,34 @@ class Run {
     if (evaluator) reach_waypoints();
     std::vector<std::size_t> hit;
     int conflicts = 0;
+    // Broad phase: only pairs closer than the crash distance (under a rule that checks it
+    // here), the conflict distance (the evaluator's) or the least separation so far can change
+    // anything, so only those are found. They come in the all-pairs loop's order, so the crash
+    // events, and every metric, are that loop's.
+    std::vector<std::size_t> alive;
+    std::vector<Vec2> start_m;
+    std::vector<Vec2> end_m;
     for (std::size_t i = 0; i < flights_.size(); ++i) {
       if (!flights_[i].airborne) continue;
-      for (std::size_t j = i + 1; j < flights_.size(); ++j) {
-        if (!flights_[j].airborne) continue;
-        const double d =
-            separation_over_tick(sim_.crash(), before[i].position, flights_[i].pose().position,
-                                 before[j].position, flights_[j].pose().position);
+      alive.push_back(i);
+      start_m.push_back(before[i].position);
+      end_m.push_back(flights_[i].pose().position);
+    }
+    const bool crash_here = sim_.crash() == CrashRule::kDistance || evaluator;
+    if (!std::isfinite(metrics_.min_separation_m)) {
+      metrics_.min_separation_m =
+          least_separation(sim_.crash(), start_m, end_m, std::max(1.0, sim_.crash_distance_m));
+    }
+    double reach_m = metrics_.min_separation_m;  // infinite only with fewer than two UAVs
+    if (crash_here) reach_m = std::max(reach_m, sim_.crash_distance_m);
+    if (evaluator) reach_m = std::max(reach_m, detect_.conflict_distance_m);
+    if (alive.size() > 1) {
+      for (const auto& [pair, d] : pairs_closer_than(sim_.crash(), start_m, end_m, reach_m)) {
+        const std::size_t i = alive[pair.first];
+        const std::size_t j = alive[pair.second];
         metrics_.min_separation_m = std::min(metrics_.min_separation_m, d);
         if (evaluator && d < detect_.conflict_distance_m) ++conflicts;
-        if ((sim_.crash() == CrashRule::kDistance || evaluator) && d < sim_.crash_distance_m) {
+        if (crash_here && d < sim_.crash_distance_m) {
           add_crash(end, i, j, d);
           hit.push_back(i);
           hit.push_back(j);

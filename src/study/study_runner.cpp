@@ -37,8 +37,11 @@ void run_study(std::span<const RunKey> runs, const StudySpec& spec, const Preset
         const RunKey& key = runs[i];
         RunRecord record{key, scenario_seed_of(spec, key), {}};
         const Scenario scenario = scenario_of(spec, preset, key);
-        record.metrics =
-            simulate(scenario, preset, factory_of(key.planner), {key.planner, false}).metrics;
+        const bool traced = bool(callbacks.inspect_traced_run);
+        RunOutput flown =
+            simulate(scenario, preset, factory_of(key.planner), {key.planner, traced});
+        if (traced) callbacks.inspect_traced_run(key, scenario, flown);
+        record.metrics = std::move(flown.metrics);
         const std::lock_guard lock(mutex);
         finished.push_back(std::move(record));
       }

@@ -9,6 +9,7 @@
 
 #include "plan/planner.hpp"
 #include "sim/metrics.hpp"
+#include "sim/simulator.hpp"
 #include "study/study_spec.hpp"
 
 namespace uavca {
@@ -31,6 +32,10 @@ struct StudyCallbacks {
   std::function<void(std::vector<RunRecord>&&)> on_batch;
   std::function<void(const StudyProgress&)> on_progress;
   double batch_period_s = 0.5;
+  // When set, every run is flown with its trace recorded and handed here before it is stored,
+  // on the worker thread that flew it (so it must be thread-safe); throwing stops the study and
+  // the error leaves run_study. Recording a trace changes no metric.
+  std::function<void(const RunKey&, const Scenario&, const RunOutput&)> inspect_traced_run;
 };
 
 // One factory per planner name, checked before the study starts.

@@ -40,7 +40,12 @@ std::string without_timings(const std::string& csv) {
 
 class Study : public CliTest {
  protected:
-  static constexpr const char* kGrid = " --scenarios 6 --uavs 2,4,8 --fields 500,1000 --no-report";
+  // Every run of these studies is re-checked from its trace by the independent checker
+  // (src/check): a disagreement fails the study (exit 1) and so the test.
+  static constexpr const char* kPlainGrid =
+      " --scenarios 6 --uavs 2,4,8 --fields 500,1000 --no-report";
+  static constexpr const char* kGrid =
+      " --scenarios 6 --uavs 2,4,8 --fields 500,1000 --no-report --check";
 
   CliResult study(const std::string& out, const std::string& extra = "") const {
     return run(std::string("study") + kGrid + " --out " + quoted(out) + extra);
@@ -59,6 +64,11 @@ TEST_F(Study, OneAndTwoWorkersGiveTheSameStore) {
   const CliResult two = study(path("two"), " --jobs 2");
   ASSERT_EQ(two.status, 0) << two.err;
   expect_same_results(path("one"), path("two"));
+  // The checker's traces change no metric: the same store without --check.
+  const CliResult plain =
+      run(std::string("study") + kPlainGrid + " --jobs 2 --out " + quoted(path("plain")));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  expect_same_results(path("one"), path("plain"));
   // 2 fields x 3 UAV counts x 6 scenarios x 3 planners (the baseline none among them).
   const std::string runs = read_all(fs::path(path("one")) / "runs.csv");
   EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 2 * 3 * 6 * 3);
@@ -68,7 +78,8 @@ TEST_F(Study, OneAndTwoWorkersGiveTheSameStore) {
 // The comparison study's defaults, and every one of its planners deterministic whatever the
 // number of workers (the MILP's wall-clock limit sits far above what its node budget costs).
 TEST_F(Study, TheComparisonStudyRunsEveryPlannerTheSameWithAnyWorkerCount) {
-  const std::string grid = " --preset compare --scenarios 2 --fields 500 --uavs 8 --no-report";
+  const std::string grid =
+      " --preset compare --scenarios 2 --fields 500 --uavs 8 --no-report --check";
   const CliResult one = run("study" + grid + " --jobs 1 --out " + quoted(path("one")));
   ASSERT_EQ(one.status, 0) << one.err;
   const CliResult three = run("study" + grid + " --jobs 3 --out " + quoted(path("three")));
@@ -95,7 +106,9 @@ TEST_F(Study, RunningAgainSkipsFinishedRuns) {
 TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
   // About 2 s of work on 2 cores, so that a kill after 1 s lands mid-way.
   const std::string grid = "--scenarios 60 --uavs 16 --fields 500 --no-report --jobs 2";
-  ASSERT_EQ(run("study " + grid + " --out " + quoted(path("whole"))).status, 0);
+  // The uninterrupted study is re-checked (--check); the killed and resumed one must equal it,
+  // so its runs are the same checked runs (checking them again would double this test's time).
+  ASSERT_EQ(run("study " + grid + " --check --out " + quoted(path("whole"))).status, 0);
 
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
@@ -153,8 +166,9 @@ TEST_F(Study, AStoreRefusesOtherSettingsAndAcceptsMoreRuns) {
   EXPECT_EQ(tuned.status, 2);
   EXPECT_NE(tuned.err.find("lookahead_s"), std::string::npos) << tuned.err;
   // A wider grid with the same settings adds its new runs.
-  const CliResult wider = run(
-      "study --scenarios 8 --uavs 2,4,8 --fields 500,1000 --no-report --out " + quoted(path("s")));
+  const CliResult wider =
+      run("study --scenarios 8 --uavs 2,4,8 --fields 500,1000 --no-report --check --out " +
+          quoted(path("s")));
   ASSERT_EQ(wider.status, 0) << wider.err;
   EXPECT_NE(wider.err.find("108 already in"), std::string::npos) << wider.err;
   const std::string runs = read_all(fs::path(path("s")) / "runs.csv");
@@ -181,7 +195,7 @@ TEST_F(Study, MpiRanksGatherIntoOneStoreEqualToOneProcess) {
 
 TEST_F(Study, EndsWithFiguresAndAReport) {
   const CliResult r =
-      run("study --scenarios 4 --uavs 2,8 --fields 500,1000 --out " + quoted(path("s")));
+      run("study --scenarios 4 --uavs 2,8 --fields 500,1000 --check --out " + quoted(path("s")));
   ASSERT_EQ(r.status, 0) << r.err;
   const fs::path dir = path("s");
   const std::string report = read_all(dir / "report.md");
@@ -235,7 +249,7 @@ class CourseStudy : public CliTest {
     std::ofstream(dir + "/notes.txt") << "not a course\n";
     return dir;
   }
-  static constexpr const char* kFlags = " --preset auburn --planners none,sipp --jobs 2";
+  static constexpr const char* kFlags = " --preset auburn --planners none,sipp --jobs 2 --check";
 };
 
 TEST_F(CourseStudy, EveryCourseIsFlownByEveryPlannerAsSimulateFliesIt) {

@@ -7,6 +7,7 @@
 
 #include "core/angle.hpp"
 #include "plan/best_first_search.hpp"
+#include "plan/thread_scratch.hpp"
 #include "planners/astar/danger_grid.hpp"
 #include "planners/astar/heuristics.hpp"
 
@@ -142,16 +143,15 @@ int nearest_heading_index(double heading_rad) {
   return int(std::lround(wrap_two_pi(heading_rad) / (kPi / 4.0))) % kHeadings;
 }
 
-}  // namespace
-
-struct AstarPlanner::Workspace {
+// The search's memory, reused from one re-plan to the next by every A* planner on the thread.
+struct AstarScratch {
   SearchWorkspace<SpaceTimeState> search;
 };
 
-AstarPlanner::AstarPlanner(HeuristicKind kind, const AstarParams& params)
-    : kind_(kind), params_(params), work_(std::make_unique<Workspace>()) {}
+}  // namespace
 
-AstarPlanner::~AstarPlanner() = default;
+AstarPlanner::AstarPlanner(HeuristicKind kind, const AstarParams& params)
+    : kind_(kind), params_(params) {}
 
 PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
@@ -161,8 +161,8 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
                             params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
                              nearest_heading_index(request.own.heading_rad), 0.0, 0};
-  const auto search =
-      best_first_search(space, start, std::size_t(params_.node_budget), work_->search);
+  const auto search = best_first_search(space, start, std::size_t(params_.node_budget),
+                                        thread_scratch<AstarScratch>().search);
 
   PlanResult result;
   result.nodes_expanded = search.nodes_expanded;

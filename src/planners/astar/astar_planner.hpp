@@ -1,8 +1,6 @@
 #pragma once
 // The thesis planner (3.3; SPEC 4): space-time A* over (cell, heading, time step) with
 // dangerous grids and the conservative (Eq. 3.4) or aggressive (Eq. 3.5, corrected) heuristic.
-#include <memory>
-
 #include "plan/planner.hpp"
 #include "planners/astar/astar_params.hpp"
 
@@ -11,15 +9,11 @@ namespace uavca {
 class AstarPlanner final : public PathPlanner {
  public:
   AstarPlanner(HeuristicKind kind, const AstarParams& params);
-  ~AstarPlanner() override;
   [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
 
  private:
-  struct Workspace;  // the search's memory, reused from one re-plan to the next
-
   HeuristicKind kind_;
   AstarParams params_;
-  std::unique_ptr<Workspace> work_;
 };
 
 }  // namespace uavca

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "plan/best_first_search.hpp"
+#include "plan/thread_scratch.hpp"
 #include "planners/dsas/sparse_space.hpp"
 
 namespace uavca {
@@ -42,19 +43,15 @@ int heading_bins(int branches, double max_turn_rad) {
   return std::max(4, int(std::lround(2.0 * kPi / lattice)));
 }
 
-}  // namespace
-
-struct DsasPlanner::Workspace {
+// The search's memory, reused from one re-plan to the next by every DSAS planner on the thread.
+struct DsasScratch {
   SearchWorkspace<SparseState> search;
   std::vector<double> clearance_m;
 };
 
-DsasPlanner::DsasPlanner(const DsasParams& params)
-    : params_(params), work_(std::make_unique<Workspace>()) {
-  params_.validate();
-}
+}  // namespace
 
-DsasPlanner::~DsasPlanner() = default;
+DsasPlanner::DsasPlanner(const DsasParams& params) : params_(params) { params_.validate(); }
 
 PlanResult DsasPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
@@ -80,7 +77,8 @@ PlanResult DsasPlanner::plan(const PlanRequest& request) {
   // An intruder already inside the separation cannot be kept that far away; the path must then
   // come no closer than it is now (a leg turning away from it stays valid).
   constexpr double kCloserSlack_m = 0.01;
-  auto& clearance = work_->clearance_m;
+  DsasScratch& scratch = thread_scratch<DsasScratch>();
+  auto& clearance = scratch.clearance_m;
   clearance.clear();
   for (const Track& t : request.intruders) {
     const double now_m = distance(t.position_m, request.own.position);
@@ -90,7 +88,7 @@ PlanResult DsasPlanner::plan(const PlanRequest& request) {
   const SparseSpace space(geometry, request.intruders, clearance);
   const SparseState start{request.own.position, wrap_two_pi(request.own.heading_rad), 0.0, false};
   const auto search =
-      best_first_search(space, start, std::size_t(params_.node_budget), work_->search);
+      best_first_search(space, start, std::size_t(params_.node_budget), scratch.search);
 
   PlanResult result;
   result.nodes_expanded = search.nodes_expanded;

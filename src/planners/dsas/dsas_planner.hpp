@@ -6,7 +6,6 @@
 // Space-time: each node carries its arrival time at constant speed, and a leg is kept only if
 // the UAV stays the separation away from every intruder's constant-velocity prediction at the
 // same times. Dynamic: re-planned at every decision step from fresh tracks.
-#include <memory>
 
 #include "plan/planner.hpp"
 #include "planners/dsas/dsas_params.hpp"
@@ -17,14 +16,10 @@ class DsasPlanner final : public PathPlanner {
  public:
   // Throws InputError for invalid parameters (DsasParams::validate).
   explicit DsasPlanner(const DsasParams& params);
-  ~DsasPlanner() override;
   [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
 
  private:
-  struct Workspace;  // the search's memory, reused from one re-plan to the next
-
   DsasParams params_;
-  std::unique_ptr<Workspace> work_;
 };
 
 }  // namespace uavca

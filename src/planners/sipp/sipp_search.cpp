@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/angle.hpp"
+#include "plan/thread_scratch.hpp"
 
 namespace uavca {
 namespace {
@@ -127,18 +128,26 @@ class SippSpace {
   std::vector<double> tail_m_;  // straight distance from targets[i] to the mission's end
 };
 
+struct SippScratch {
+  SearchWorkspace<SippState> search;
+  ObstacleIndex index;
+  SafeIntervals intervals;
+};
+
 }  // namespace
 
 SippPlan SippSearch::plan(const SippQuery& query) {
+  SippScratch& scratch = thread_scratch<SippScratch>();
   const KinematicLattice lattice(query.spec, query.step_s);
   // Every move is shorter than this: a decision step, or a heading step's turn if longer.
   const double longest_move_s = std::max(
       query.step_s, (2.0 * kPi / KinematicLattice::kHeadings) / query.spec.max_turn_rate_rad_s);
-  index_.build(query.obstacles, query.field->size_m, query.spec.speed_mps * longest_move_s + 1.0);
-  const SippSpace space(query, lattice, index_, intervals_);
+  scratch.index.build(query.obstacles, query.field->size_m,
+                      query.spec.speed_mps * longest_move_s + 1.0);
+  const SippSpace space(query, lattice, scratch.index, scratch.intervals);
   SippState start;
   start.position_m = query.start.position;
-  const auto found = best_first_search(space, start, query.node_limit, work_);
+  const auto found = best_first_search(space, start, query.node_limit, scratch.search);
   SippPlan out;
   out.outcome = found.outcome;
   out.complete = found.outcome == SearchOutcome::kFound;

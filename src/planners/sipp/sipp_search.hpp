@@ -75,11 +75,8 @@ class SippSearch {
   // longer than any path clear of the full discs for a shorter while. `obstacles` are those of
   // `query`, scaled and restored.
   [[nodiscard]] SippPlan plan_or_relax(const SippQuery& query, std::span<MovingObstacle> obstacles);
-
- private:
-  SearchWorkspace<SippState> work_;
-  ObstacleIndex index_;
-  SafeIntervals intervals_;
+  // The search's memory (its node table and heap, the obstacle index, the safe intervals) is
+  // the thread's (plan/thread_scratch.hpp), shared by every SIPP search on it.
 };
 
 }  // namespace uavca
