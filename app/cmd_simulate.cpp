@@ -26,6 +26,7 @@ struct SimulateOptions {
   bool score = false;
   std::string trace;
   std::string html;
+  int threads = 1;  // planning threads (SimOptions::planning_threads)
   RunOptions run;
 };
 
@@ -111,7 +112,7 @@ int run_simulate(const SimulateOptions& o) {
   std::vector<nlohmann::json> results;
   std::vector<std::pair<std::string, ScoreSheet>> scores;
   for (const auto& [name, factory] : runs) {
-    const RunOutput out = simulate(scenario, preset, factory, {name, record});
+    const RunOutput out = simulate(scenario, preset, factory, {name, record, o.threads});
     results.push_back(metrics_to_json(out.metrics));
     if (o.score) {
       scores.emplace_back(name, score_sheet(out.metrics));
@@ -157,6 +158,12 @@ void add_simulate(CLI::App& app, Action& action) {
                 "also the AU_UAV_ROS evaluator's score sheet: 5 a waypoint, -1 a conflict");
   cmd->add_option("--trace", o->trace, "write every UAV's flown trajectory (docs/trace-format.md)");
   cmd->add_option("--html", o->html, "write the run as a self-contained HTML replay");
+  cmd->add_option("--threads", o->threads,
+                  "ask the re-plans of a decision step on this many threads at once, for the "
+                  "planners that plan independently (none, astar-conservative, astar-aggressive, "
+                  "orca, sipp, dsas); the "
+                  "metrics are the same whatever the count, but for the planning times")
+      ->check(CLI::Range(1, 1024));
   o->run.add_to(*cmd);
   cmd->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
 }

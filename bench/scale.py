@@ -67,10 +67,38 @@ def main():
                     help="UAVs per km2 (25: 10,000 UAVs in 20 km x 20 km)")
     ap.add_argument("--flight-s", type=float, default=600.0)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--threads", type=int, default=1,
+                    help="planning threads (uavca simulate --threads); 1 measures one core")
+    ap.add_argument("--from-csv", nargs="+", metavar="CSV",
+                    help="measure nothing: write the table and plot of these scale.csv files "
+                         "together (e.g. one run on 1 thread, one on 2)")
     a = ap.parse_args()
-    uavca = os.path.abspath(a.uavca)
     os.makedirs(a.out, exist_ok=True)
+    rows = read_rows(a.from_csv) if a.from_csv else measure(a)
+    write_outputs(rows, a)
 
+
+def read_rows(paths):
+    rows = []
+    for path in paths:
+        with open(path, newline="") as f:
+            for r in csv.DictReader(f):
+                r.setdefault("threads", "1")  # files from before the --threads option
+                for k in ("uavs", "field_m", "threads", "crashes", "planner_calls", "fallbacks"):
+                    r[k] = int(float(r[k]))
+                for k in ("simulated_s", "wall_s", "ms_per_simulated_s", "speed_vs_real_time",
+                          "peak_rss_mib"):
+                    r[k] = float(r[k])
+                rows.append(r)
+    return rows
+
+
+def label(r):
+    return r["planner"] if r["threads"] == 1 else f"{r['planner']} ({r['threads']} threads)"
+
+
+def measure(a):
+    uavca = os.path.abspath(a.uavca)
     rows = []
     for n in [int(x) for x in a.uavs.split(",")]:
         scenario = os.path.join(a.out, f"scenario-{n}.json")
@@ -79,13 +107,14 @@ def main():
         for planner in a.planners.split(","):
             out, wall_s, rss_mib = simulate_measured(
                 [uavca, "simulate", scenario, "--preset", "airspace", "--planner", planner,
-                 "--set", f"max_time_s={a.flight_s:g}", "--json"])
+                 "--set", f"max_time_s={a.flight_s:g}", "--threads", str(a.threads), "--json"])
             m = json.loads(out)
             flown_s = m["duration_s"]
             row = {
                 "uavs": n,
                 "field_m": round(1000.0 * math.sqrt(n / a.density)),
                 "planner": planner,
+                "threads": a.threads,
                 "simulated_s": flown_s,
                 "wall_s": round(wall_s, 3),
                 "ms_per_simulated_s": round(1e3 * wall_s / flown_s, 3),
@@ -100,7 +129,10 @@ def main():
             print(f"scale: {n:>6} UAVs {planner:<20} {row['ms_per_simulated_s']:>10.2f} ms per "
                   f"simulated s ({row['speed_vs_real_time']:g}x real time), "
                   f"{row['peak_rss_mib']:.0f} MiB", flush=True)
+    return rows
 
+
+def write_outputs(rows, a):
     with open(os.path.join(a.out, "scale.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
@@ -109,9 +141,10 @@ def main():
     with open(os.path.join(a.out, "scale.md"), "w") as f:
         f.write("| planner | UAVs | ms per simulated s | x real time | peak memory | "
                 "crashes | planner calls |\n|---|---|---|---|---|---|---|\n")
-        for r in sorted(rows, key=lambda r: (a.planners.split(",").index(r["planner"]),
-                                             r["uavs"])):
-            f.write(f"| `{r['planner']}` | {r['uavs']:,} | {r['ms_per_simulated_s']:g} | "
+        labels = list(dict.fromkeys(label(r) for r in rows))
+        for r in sorted(rows, key=lambda r: (labels.index(label(r)), r["uavs"])):
+            threads = "" if r["threads"] == 1 else f" ({r['threads']} threads)"
+            f.write(f"| `{r['planner']}`{threads} | {r['uavs']:,} | {r['ms_per_simulated_s']:g} | "
                     f"{r['speed_vs_real_time']:g} | {r['peak_rss_mib']:.0f} MiB | "
                     f"{r['crashes']} | {r['planner_calls']:,} |\n")
 
@@ -120,10 +153,11 @@ def main():
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     ns = sorted({r["uavs"] for r in rows})
-    for planner in a.planners.split(","):
-        pts = sorted((r["uavs"], r["ms_per_simulated_s"]) for r in rows if r["planner"] == planner)
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=planner)
-    # Guides through the `none` planner's first point: linear and N log N growth.
+    for name in dict.fromkeys(label(r) for r in rows):
+        pts = sorted((r["uavs"], r["ms_per_simulated_s"]) for r in rows if label(r) == name)
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], marker="o", label=name,
+                ls="-" if "threads" not in name else "--")
+    # Guides through the fastest point at the fewest UAVs: linear and N log N growth.
     base = min((r for r in rows if r["uavs"] == ns[0]), key=lambda r: r["ms_per_simulated_s"])
     n0, t0 = base["uavs"], base["ms_per_simulated_s"]
     ax.plot(ns, [t0 * n / n0 for n in ns], "k:", lw=1, label="∝ N")

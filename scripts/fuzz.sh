@@ -7,6 +7,7 @@
 #   UAVCA_FUZZ_BUILD_DIR  build folder (default build-fuzz)
 #   UAVCA_FUZZ_ARTIFACTS  where findings and logs go (default <build folder>/fuzz-artifacts)
 #   UAVCA_FUZZ_JOBS       parallel compile jobs (default: every core)
+#   UAVCA_FUZZ_TARGETS    the targets to run, separated by spaces (default: all five)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,7 +16,14 @@ if ! [[ $seconds =~ ^[1-9][0-9]*$ ]]; then
   echo "usage: scripts/fuzz.sh [SECONDS]   (a whole number of seconds per target)" >&2
   exit 2
 fi
-targets=(scenario_json course_file qgc_wpl trace_json mavlink_frame)
+all_targets=(scenario_json course_file qgc_wpl trace_json mavlink_frame)
+read -r -a targets <<<"${UAVCA_FUZZ_TARGETS:-${all_targets[*]}}"
+for t in "${targets[@]}"; do
+  if ! [[ " ${all_targets[*]} " == *" $t "* ]]; then
+    echo "fuzz: no target '$t' (known: ${all_targets[*]})" >&2
+    exit 2
+  fi
+done
 # A single input taking this long is a hang; this much memory is a runaway allocation.
 per_input_timeout_s=10
 rss_limit_mb=2048

@@ -58,7 +58,8 @@ uavca_test(uavca_sim_test
           sim/preset_test.cpp sim/metrics_test.cpp sim/acceptance_test.cpp
           sim/comparison_acceptance_test.cpp sim/intent_acceptance_test.cpp
           sim/auburn_preset_test.cpp sim/tick_pairs_test.cpp
-  DEPS uavca::sim uavca::planners uavca::study)
+          sim/parallel_planning_test.cpp
+  DEPS uavca::sim uavca::planners uavca::study uavca::io)
 
 uavca_test(uavca_io_test
   SOURCES io/scenario_json_test.cpp io/result_json_test.cpp io/trace_json_test.cpp io/course_file_test.cpp io/qgc_wpl_test.cpp io/kml_test.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace uavca {
 
@@ -44,6 +45,57 @@ struct CellRun {
 
 [[nodiscard]] bool before(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by) {
   return ax < bx || (ax == bx && ay < by);
+}
+
+// Sorts the entries, made in index order, by cell and then index. Many are sorted by a stable
+// LSD radix sort on one 64-bit key per cell, in linear time (a comparison sort, run at every
+// tick, was a fifth of a 10,000-UAV run's time). The key fits: cells are at least
+// kMinCellOfExtent of the points' extent wide, so their coordinates span at most about
+// 2e9 < 2^31 on each axis.
+void sort_by_cell(std::vector<Entry>& entries) {
+  // Below this many, a comparison sort beats the radix sort's passes over its buckets (the
+  // same order either way: cell, then index, is a total order).
+  constexpr std::size_t kRadixFrom = 512;
+  if (entries.size() < kRadixFrom) {
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      return before(a.cx, a.cy, b.cx, b.cy) || (a.cx == b.cx && a.cy == b.cy && a.index < b.index);
+    });
+    return;
+  }
+  std::int64_t x_lo = entries[0].cx, x_hi = x_lo, y_lo = entries[0].cy, y_hi = y_lo;
+  for (const Entry& e : entries) {
+    x_lo = std::min(x_lo, e.cx);
+    x_hi = std::max(x_hi, e.cx);
+    y_lo = std::min(y_lo, e.cy);
+    y_hi = std::max(y_hi, e.cy);
+  }
+  const auto y_span = std::uint64_t(y_hi) - std::uint64_t(y_lo);
+  struct Keyed {
+    std::uint64_t key;
+    Entry entry;
+  };
+  std::vector<Keyed> keyed(entries.size());
+  std::uint64_t max_key = 0;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const std::uint64_t key = (std::uint64_t(entries[k].cx) - std::uint64_t(x_lo)) * (y_span + 1) +
+                              (std::uint64_t(entries[k].cy) - std::uint64_t(y_lo));
+    keyed[k] = {key, entries[k]};
+    max_key = std::max(max_key, key);
+  }
+  // 11-bit digits: two passes for up to 4 million cells, three for up to 8 billion.
+  constexpr int kDigitBits = 11;
+  constexpr std::size_t kBuckets = std::size_t(1) << kDigitBits;
+  std::vector<Keyed> other(keyed.size());
+  std::vector<std::size_t> count(kBuckets);
+  for (int shift = 0; shift < 64 && (max_key >> shift) != 0; shift += kDigitBits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const Keyed& k : keyed) ++count[(k.key >> shift) & (kBuckets - 1)];
+    std::size_t sum = 0;
+    for (std::size_t& c : count) sum += std::exchange(c, sum);
+    for (const Keyed& k : keyed) other[count[(k.key >> shift) & (kBuckets - 1)]++] = k;
+    keyed.swap(other);
+  }
+  for (std::size_t k = 0; k < entries.size(); ++k) entries[k] = keyed[k].entry;
 }
 
 class PairCollector {
@@ -89,9 +141,7 @@ std::vector<IndexPair> pairs_within(std::span<const Vec2> points, double radius_
   for (std::size_t i = 0; i < points.size(); ++i) {
     entries[i] = {cell_coordinate(points[i].x, cell_m), cell_coordinate(points[i].y, cell_m), i};
   }
-  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-    return before(a.cx, a.cy, b.cx, b.cy) || (a.cx == b.cx && a.cy == b.cy && a.index < b.index);
-  });
+  sort_by_cell(entries);
   std::vector<CellRun> cells;
   for (std::size_t k = 0; k < entries.size(); ++k) {
     if (cells.empty() || cells.back().cx != entries[k].cx || cells.back().cy != entries[k].cy) {

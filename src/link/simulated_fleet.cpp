@@ -172,14 +172,29 @@ void SimulatedFleet::step(double now_s) {
     v.autopilot.pose = flown.pose;
   }
   const double end = now_s + sim.tick_s;
-  std::vector<std::size_t> hit;
+  // The broad phase, as in the simulator: only pairs closer than the crash distance or the
+  // least separation so far can change anything, and they come in the all-pairs loop's order.
+  std::vector<std::size_t> alive;
+  std::vector<Vec2> start_m;
+  std::vector<Vec2> end_m;
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
     if (!vehicles_[i]->airborne) continue;
-    for (std::size_t j = i + 1; j < vehicles_.size(); ++j) {
-      if (!vehicles_[j]->airborne) continue;
-      const Vec2 a = vehicles_[i]->autopilot.pose.position;
-      const Vec2 b = vehicles_[j]->autopilot.pose.position;
-      const double d = separation_over_tick(sim.crash(), before[i], a, before[j], b);
+    alive.push_back(i);
+    start_m.push_back(before[i]);
+    end_m.push_back(vehicles_[i]->autopilot.pose.position);
+  }
+  std::vector<std::size_t> hit;
+  if (alive.size() > 1) {
+    if (!std::isfinite(summary_.min_separation_m)) {
+      summary_.min_separation_m =
+          least_separation(sim.crash(), start_m, end_m, std::max(1.0, sim.crash_distance_m));
+    }
+    const double reach_m = std::max(summary_.min_separation_m, sim.crash_distance_m);
+    for (const auto& [pair, d] : pairs_closer_than(sim.crash(), start_m, end_m, reach_m)) {
+      const std::size_t i = alive[pair.first];
+      const std::size_t j = alive[pair.second];
+      const Vec2 a = end_m[pair.first];
+      const Vec2 b = end_m[pair.second];
       summary_.min_separation_m = std::min(summary_.min_separation_m, d);
       if (d < sim.crash_distance_m) {
         summary_.crash_events.push_back(

@@ -81,6 +81,11 @@ class PathPlanner {
   // costs the simulator a flight of each intruder's autopilot over the claim horizon, so it
   // shares them only with a planner that asks.
   [[nodiscard]] virtual bool reads_claimed_paths() const { return false; }
+  // Whether plan() reads nothing but its request and its own instance, and writes nothing
+  // another instance reads (its scratch memory is the thread's: plan/thread_scratch.hpp): the
+  // simulator may then ask several UAVs' planners at once, on as many threads, and the run is
+  // the same. False unless a planner says so.
+  [[nodiscard]] virtual bool plans_independently() const { return false; }
 };
 
 // Makes one planner instance per UAV, all with the same checked parameters.

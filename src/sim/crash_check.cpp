@@ -26,11 +26,11 @@ namespace {
                                     double reach_m) {
   constexpr double kRelativeMargin = 1e-6;
   constexpr double kAbsoluteMargin_m = 1e-6;
-  double moved_m = 0.0;
+  double moved2_m2 = 0.0;  // squared: one square root, not one per UAV
   for (std::size_t k = 0; k < start_m.size(); ++k) {
-    moved_m = std::max(moved_m, distance(start_m[k], end_m[k]));
+    moved2_m2 = std::max(moved2_m2, norm2(end_m[k] - start_m[k]));
   }
-  return (reach_m + 2.0 * moved_m) * (1.0 + kRelativeMargin) + kAbsoluteMargin_m;
+  return (reach_m + 2.0 * std::sqrt(moved2_m2)) * (1.0 + kRelativeMargin) + kAbsoluteMargin_m;
 }
 
 }  // namespace

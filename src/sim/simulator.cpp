@@ -1,10 +1,14 @@
 #include "sim/simulator.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <tuple>
 #include <utility>
 
@@ -60,7 +64,10 @@ class Run {
  public:
   Run(const Scenario& scenario, const Preset& preset, const PlannerFactory& make_planner,
       const SimOptions& options)
-      : scenario_(scenario), sim_(preset.sim), detect_(preset.detect) {
+      : scenario_(scenario),
+        sim_(preset.sim),
+        detect_(preset.detect),
+        planning_threads_(std::max(1, options.planning_threads)) {
     metrics_.planner = options.planner_name;
     metrics_.crash_rule = sim_.crash();
     metrics_.uav_count = int(scenario.uavs.size());
@@ -150,10 +157,21 @@ class Run {
       if (!intents[b]) intents[b] = claimed_path(other);
       return *intents[b];
     };
-    std::vector<Track> intruders;
-    std::vector<Intent> intruder_intents;
     const double traffic_density_per_km2 =
         double(airborne.size()) / (field.size_m * field.size_m / 1e6);
+    // The re-plans of this step, asked in the scenario's order. A planner that reads claimed
+    // paths sees the claims made earlier in the step, so those are asked one after another,
+    // each result applied before the next request is made; the others read nothing another
+    // UAV's plan changes, so their requests are all made first, asked at once on
+    // planning_threads_ threads, and their results applied in the same order: the same run.
+    std::vector<Replan> replans;
+    const auto ask = [&](Replan& r) {
+      const auto started = std::chrono::steady_clock::now();
+      r.result = flights_[airborne[r.own]].planner->plan(r.request);
+      r.elapsed_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+              .count();
+    };
     for (std::size_t a = 0; a < airborne.size(); ++a) {
       Flight& f = flights_[airborne[a]];
       if (!f.cooperative) continue;  // it flies its mission whatever comes
@@ -166,14 +184,14 @@ class Run {
       if (++f.steps_since_plan < replan_steps) continue;
       f.steps_since_plan = 0;
 
-      intruders.clear();
-      intruder_intents.clear();
+      Replan r;
+      r.own = a;
       const bool with_paths = f.planner->reads_claimed_paths();
       for (const std::size_t b : in_alert[a]) {
-        intruders.push_back(tracks[b]);
-        intruder_intents.push_back(intent_of(b, with_paths));
+        r.intruders.push_back(tracks[b]);
+        r.intruder_intents.push_back(intent_of(b, with_paths));
       }
-      PlanRequest request;
+      PlanRequest& request = r.request;
       request.field = &field;
       request.now_s = now;
       request.step_s = sim_.step_s;
@@ -184,41 +202,117 @@ class Run {
       request.later_waypoints =
           std::span<const Vec2>(f.mission->waypoints).subspan(f.autopilot.next_waypoint + 1);
       request.acceptance_radius_m = sim_.acceptance_radius_m;
-      request.intruders = intruders;
-      request.intruder_intents = intruder_intents;
       if (with_paths) request.own_intent = intent_of(a, true);
       request.traffic_density_per_km2 = traffic_density_per_km2;
       request.explain_steps = trace_ ? sim_.trace_danger_steps : 0;
-
-      const auto started = std::chrono::steady_clock::now();
-      PlanResult result = f.planner->plan(request);
-      const auto elapsed = std::chrono::steady_clock::now() - started;
-      plan_times_ms_.push_back(std::chrono::duration<double, std::milli>(elapsed).count());
-      ++metrics_.planner_calls;
-      ++f.outcome.planner_calls;
-      metrics_.nodes_expanded += std::int64_t(result.nodes_expanded);
-
-      if (is_fallback(result.status)) {
-        ++metrics_.fallbacks;
-        ++f.outcome.fallbacks;
+      if (with_paths || !f.planner->plans_independently()) {
+        apply_pending(replans, airborne, now, intents, ask);  // the earlier ones first, in order
+        r.bind();
+        ask(r);
+        replans.push_back(std::move(r));
+        apply_pending(replans, airborne, now, intents, ask);
+      } else {
+        replans.push_back(std::move(r));
       }
-      if (result.status == PlanStatus::kKeepPlan) {
-        // fly on as claimed
-      } else if (result.status == PlanStatus::kKeepRoute) {
-        f.autopilot.pursuit = PathPursuit();
-        intents[a].reset();
-      } else if (!result.path_m.empty()) {
-        std::vector<Vec2> path{f.pose().position};
-        path.insert(path.end(), result.path_m.begin(), result.path_m.end());
-        if (trace_) {
-          trace_->plans.push_back(
-              {now, airborne[a], result.status, path, std::move(result.dangerous_cells_by_step)});
-        }
-        f.autopilot.pursuit = PathPursuit(std::move(path));
-        intents[a].reset();  // its claim changed with its plan
-      }
-      // A fallback with no path keeps flying the last plan if there is one, else the mission.
     }
+    apply_pending(replans, airborne, now, intents, ask);
+  }
+
+  // One UAV's re-plan in a decision step: its request, the intruders it points into, and what
+  // came back.
+  struct Replan {
+    std::size_t own = 0;  // into the step's airborne UAVs
+    std::vector<Track> intruders;
+    std::vector<Intent> intruder_intents;
+    PlanRequest request;
+    std::optional<PlanResult> result;
+    double elapsed_ms = 0.0;
+    // Points the request at this re-plan's own intruders (after it has stopped moving).
+    void bind() {
+      request.intruders = intruders;
+      request.intruder_intents = intruder_intents;
+    }
+  };
+
+  // Asks the planners of the re-plans not yet asked (at once, when there are enough of them to
+  // be worth the threads), then applies every result in order and forgets them.
+  template <class Ask>
+  void apply_pending(std::vector<Replan>& replans, const std::vector<std::size_t>& airborne,
+                     double now, std::vector<std::optional<Intent>>& intents, const Ask& ask) {
+    // Below this many re-plans in a step, starting threads costs more than it saves.
+    constexpr std::size_t kParallelFrom = 32;
+    std::vector<Replan*> unasked;
+    for (Replan& r : replans) {
+      if (r.result) continue;
+      r.bind();
+      unasked.push_back(&r);
+    }
+    if (planning_threads_ > 1 && unasked.size() >= kParallelFrom) {
+      ask_in_parallel(unasked, ask);
+    } else {
+      for (Replan* r : unasked) ask(*r);
+    }
+    for (Replan& r : replans) apply(r, airborne, now, intents);
+    replans.clear();
+  }
+
+  // The planners of `unasked` on planning_threads_ threads (this one among them), each taking
+  // the next unasked re-plan: each call writes only its own Replan, and plans its own UAV.
+  template <class Ask>
+  void ask_in_parallel(const std::vector<Replan*>& unasked, const Ask& ask) {
+    std::atomic<std::size_t> next{0};
+    std::mutex failure_mutex;
+    std::exception_ptr failure;
+    const auto work = [&] {
+      for (std::size_t k; (k = next.fetch_add(1)) < unasked.size();) {
+        try {
+          ask(*unasked[k]);
+        } catch (...) {
+          const std::lock_guard lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+          next = unasked.size();
+        }
+      }
+    };
+    {
+      std::vector<std::jthread> helpers;
+      const auto helper_count = std::min(std::size_t(planning_threads_) - 1, unasked.size() - 1);
+      for (std::size_t t = 0; t < helper_count; ++t) helpers.emplace_back(work);
+      work();
+    }
+    if (failure) std::rethrow_exception(failure);
+  }
+
+  void apply(Replan& r, const std::vector<std::size_t>& airborne, double now,
+             std::vector<std::optional<Intent>>& intents) {
+    const std::size_t a = r.own;
+    Flight& f = flights_[airborne[a]];
+    PlanResult& result = *r.result;
+    plan_times_ms_.push_back(r.elapsed_ms);
+    ++metrics_.planner_calls;
+    ++f.outcome.planner_calls;
+    metrics_.nodes_expanded += std::int64_t(result.nodes_expanded);
+
+    if (is_fallback(result.status)) {
+      ++metrics_.fallbacks;
+      ++f.outcome.fallbacks;
+    }
+    if (result.status == PlanStatus::kKeepPlan) {
+      // fly on as claimed
+    } else if (result.status == PlanStatus::kKeepRoute) {
+      f.autopilot.pursuit = PathPursuit();
+      intents[a].reset();
+    } else if (!result.path_m.empty()) {
+      std::vector<Vec2> path{f.pose().position};
+      path.insert(path.end(), result.path_m.begin(), result.path_m.end());
+      if (trace_) {
+        trace_->plans.push_back(
+            {now, airborne[a], result.status, path, std::move(result.dangerous_cells_by_step)});
+      }
+      f.autopilot.pursuit = PathPursuit(std::move(path));
+      intents[a].reset();  // its claim changed with its plan
+    }
+    // A fallback with no path keeps flying the last plan if there is one, else the mission.
   }
 
   // A cooperative UAV's claim: its autopilot flown ahead from where it is, as it will fly
@@ -466,6 +560,7 @@ class Run {
   std::vector<Flight> flights_;
   RunMetrics metrics_;
   std::vector<double> plan_times_ms_;
+  int planning_threads_ = 1;
   std::optional<Trace> trace_;
 };
 

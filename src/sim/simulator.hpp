@@ -17,6 +17,10 @@ namespace uavca {
 struct SimOptions {
   std::string planner_name;
   bool record_trace = false;
+  // Threads on which the re-plans of a decision step are asked at once, when the planner plans
+  // independently (PathPlanner::plans_independently): the metrics are the same whatever the
+  // count, but for the planning times. 1 for studies, whose runs are already parallel.
+  int planning_threads = 1;
 };
 
 struct RunOutput {

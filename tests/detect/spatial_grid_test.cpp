@@ -101,6 +101,26 @@ TEST(SpatialGrid, RadiusBeyondThePointsAndInfinite) {
   EXPECT_EQ(pairs_within(points, std::numeric_limits<double>::infinity()).size(), 60u * 59u / 2);
 }
 
+TEST(SpatialGrid, ManyPointsMatchBruteForce) {
+  // Enough points for the radix sort of the cells (a comparison sort below 512), with
+  // coincident points and far outliers among them.
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Rng rng(seed);
+    std::vector<Vec2> points;
+    for (int k = 0; k < 2500; ++k) {
+      points.push_back({rng.uniform(-500.0, 6000.0), rng.uniform(-500.0, 6000.0)});
+    }
+    for (int k = 0; k < 40; ++k) points.push_back(points[std::size_t(k * 17)]);
+    for (const double radius_m : {0.0, 5.0, 30.0, 175.0, 2000.0}) {
+      expect_brute_force(points, radius_m, "many");
+    }
+    points.push_back({-1e12, 3.0});
+    points.push_back({1e12, -1e12});
+    for (const double radius_m : {0.0, 5.0, 175.0})
+      expect_brute_force(points, radius_m, "outlying");
+  }
+}
+
 TEST(SpatialGrid, FarOutlyingPointsAndTinyRadius) {
   // Points far outside any field stretch the grid; a radius far below their spread too.
   std::vector<Vec2> points{{-1e12, 3.0}, {1e12, -1e12}, {0.0, 0.0},

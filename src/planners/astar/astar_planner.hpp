@@ -10,6 +10,7 @@ class AstarPlanner final : public PathPlanner {
  public:
   AstarPlanner(HeuristicKind kind, const AstarParams& params);
   [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] bool plans_independently() const override { return true; }
 
  private:
   HeuristicKind kind_;

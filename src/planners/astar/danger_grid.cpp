@@ -17,20 +17,17 @@ Vec2 DangerGrid::position_at(std::size_t i, int step) const {
   return intruders_[i].position_m + intruders_[i].velocity_mps * (step * step_s_);
 }
 
-std::span<const IntruderAtStep> DangerGrid::extend_to(std::size_t k) const {
-  while (by_step_.size() <= k) {
-    const int s = int(by_step_.size());
-    std::vector<IntruderAtStep> cells;
-    cells.reserve(intruders_.size());
+void DangerGrid::extend_to(std::size_t k) const {
+  for (; steps_ <= k; ++steps_) {
+    const int s = int(steps_);
     for (std::size_t i = 0; i < intruders_.size(); ++i) {
       const Vec2 p = position_at(i, s);
       // Not clamped to the grid: outside the field a cell matches no node of the search.
-      cells.push_back({{int(std::floor(p.x / field_.cell_m)), int(std::floor(p.y / field_.cell_m))},
-                       intruders_[i].velocity_mps});
+      by_step_.push_back(
+          {{int(std::floor(p.x / field_.cell_m)), int(std::floor(p.y / field_.cell_m))},
+           intruders_[i].velocity_mps});
     }
-    by_step_.push_back(std::move(cells));
   }
-  return by_step_[k];
 }
 
 std::vector<Cell> DangerGrid::blocked_cells(int step) const {
@@ -47,6 +44,7 @@ std::vector<Cell> DangerGrid::blocked_cells(int step) const {
 }
 
 bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) const {
+  (void)at(std::max(step_from, step_to));  // reached first, so that neither span moves after
   const auto before = at(step_from);
   const auto after = at(step_to);
   for (std::size_t i = 0; i < intruders_.size(); ++i) {

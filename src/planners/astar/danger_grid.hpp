@@ -25,9 +25,11 @@ class DangerGrid {
   // Every intruder at `step`. A cell may lie outside the grid: an intruder predicted to have
   // left the field still counts in the heuristics (were it dropped, H would fall by its whole
   // term the moment it left, and the search would be rewarded for flying loops until then).
+  // The span is valid until a later step than any asked before is asked for.
   [[nodiscard]] std::span<const IntruderAtStep> at(int step) const {
     const auto k = std::size_t(step < 0 ? 0 : step);
-    return k < by_step_.size() ? std::span<const IntruderAtStep>(by_step_[k]) : extend_to(k);
+    if (k >= steps_) extend_to(k);
+    return {by_step_.data() + k * intruders_.size(), intruders_.size()};
   }
   // A move from `from` (at step_from) to `to` (at step_to) is blocked when some intruder is
   // predicted within the danger radius of `to` at step_to, or makes the move the other way
@@ -38,13 +40,16 @@ class DangerGrid {
 
  private:
   [[nodiscard]] Vec2 position_at(std::size_t intruder, int step) const;
-  std::span<const IntruderAtStep> extend_to(std::size_t step) const;
+  void extend_to(std::size_t step) const;
 
   Field field_;
   std::vector<Track> intruders_;
   double step_s_;
   int radius_cells_;
-  mutable std::vector<std::vector<IntruderAtStep>> by_step_;  // one entry per intruder
+  // Every intruder at each step reached so far, one step after another: one allocation that
+  // grows, not one per step (those were a tenth of a re-plan's time).
+  mutable std::vector<IntruderAtStep> by_step_;
+  mutable std::size_t steps_ = 0;
 };
 
 }  // namespace uavca

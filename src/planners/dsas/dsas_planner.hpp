@@ -17,6 +17,7 @@ class DsasPlanner final : public PathPlanner {
   // Throws InputError for invalid parameters (DsasParams::validate).
   explicit DsasPlanner(const DsasParams& params);
   [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] bool plans_independently() const override { return true; }
 
  private:
   DsasParams params_;

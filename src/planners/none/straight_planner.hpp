@@ -8,6 +8,7 @@ namespace uavca {
 class StraightPlanner final : public PathPlanner {
  public:
   [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] bool plans_independently() const override { return true; }
 };
 
 }  // namespace uavca

@@ -36,6 +36,7 @@ class OrcaPlanner final : public PathPlanner {
   // Throws InputError for parameters outside their table's ranges.
   explicit OrcaPlanner(const OrcaParams& params);
   [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] bool plans_independently() const override { return true; }
 
   // The half-planes of the last plan() (what the decision was made of; for tests).
   [[nodiscard]] const std::vector<HalfPlane>& last_half_planes() const { return planes_; }

@@ -13,6 +13,7 @@ class SippPlanner final : public PathPlanner {
  public:
   explicit SippPlanner(const SippParams& params);
   [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] bool plans_independently() const override { return true; }
 
  private:
   SippParams params_;
