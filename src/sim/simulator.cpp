@@ -184,9 +184,12 @@ class Run {
       if (++f.steps_since_plan < replan_steps) continue;
       f.steps_since_plan = 0;
 
+      const bool with_paths = f.planner->reads_claimed_paths();
+      const bool in_order = with_paths || !f.planner->plans_independently();
+      // The earlier re-plans first, so that this request sees the claims they make.
+      if (in_order) apply_pending(replans, airborne, now, intents, ask);
       Replan r;
       r.own = a;
-      const bool with_paths = f.planner->reads_claimed_paths();
       for (const std::size_t b : in_alert[a]) {
         r.intruders.push_back(tracks[b]);
         r.intruder_intents.push_back(intent_of(b, with_paths));
@@ -205,15 +208,8 @@ class Run {
       if (with_paths) request.own_intent = intent_of(a, true);
       request.traffic_density_per_km2 = traffic_density_per_km2;
       request.explain_steps = trace_ ? sim_.trace_danger_steps : 0;
-      if (with_paths || !f.planner->plans_independently()) {
-        apply_pending(replans, airborne, now, intents, ask);  // the earlier ones first, in order
-        r.bind();
-        ask(r);
-        replans.push_back(std::move(r));
-        apply_pending(replans, airborne, now, intents, ask);
-      } else {
-        replans.push_back(std::move(r));
-      }
+      replans.push_back(std::move(r));
+      if (in_order) apply_pending(replans, airborne, now, intents, ask);
     }
     apply_pending(replans, airborne, now, intents, ask);
   }
