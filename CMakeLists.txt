@@ -31,6 +31,12 @@ if(UAVCA_SANITIZE)
   # twice as fast as -O0 under the sanitizers.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer -O1)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # The sanitizers' instrumentation makes GCC's -Wmaybe-uninitialized report false positives
+    # (GCC's manual says so; here: inside libstdc++'s std::regex at -O1), so it is off here
+    # only; the ordinary build keeps it.
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
