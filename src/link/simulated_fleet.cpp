@@ -174,35 +174,21 @@ void SimulatedFleet::step(double now_s) {
   const double end = now_s + sim.tick_s;
   // The broad phase, as in the simulator: only pairs closer than the crash distance or the
   // least separation so far can change anything, and they come in the all-pairs loop's order.
-  std::vector<std::size_t> alive;
-  std::vector<Vec2> start_m;
-  std::vector<Vec2> end_m;
+  TickMotion motion;
   for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-    if (!vehicles_[i]->airborne) continue;
-    alive.push_back(i);
-    start_m.push_back(before[i]);
-    end_m.push_back(vehicles_[i]->autopilot.pose.position);
+    if (vehicles_[i]->airborne) motion.add(i, before[i], vehicles_[i]->autopilot.pose.position);
   }
   std::vector<std::size_t> hit;
-  if (alive.size() > 1) {
-    if (!std::isfinite(summary_.min_separation_m)) {
-      summary_.min_separation_m =
-          least_separation(sim.crash(), start_m, end_m, std::max(1.0, sim.crash_distance_m));
-    }
-    const double reach_m = std::max(summary_.min_separation_m, sim.crash_distance_m);
-    for (const auto& [pair, d] : pairs_closer_than(sim.crash(), start_m, end_m, reach_m)) {
-      const std::size_t i = alive[pair.first];
-      const std::size_t j = alive[pair.second];
-      const Vec2 a = end_m[pair.first];
-      const Vec2 b = end_m[pair.second];
-      summary_.min_separation_m = std::min(summary_.min_separation_m, d);
-      if (d < sim.crash_distance_m) {
-        summary_.crash_events.push_back(
-            {end, vehicles_[i]->mission.id, vehicles_[j]->mission.id, (a + b) * 0.5, d});
-        hit.push_back(i);
-        hit.push_back(j);
-      }
-    }
+  for (const auto& [pair, d] :
+       tick_close_pairs(sim.crash(), motion, sim.crash_distance_m, summary_.min_separation_m)) {
+    if (d >= sim.crash_distance_m) continue;
+    const Vehicle& a = *vehicles_[pair.first];
+    const Vehicle& b = *vehicles_[pair.second];
+    summary_.crash_events.push_back({end, a.mission.id, b.mission.id,
+                                     (a.autopilot.pose.position + b.autopilot.pose.position) * 0.5,
+                                     d});
+    hit.push_back(pair.first);
+    hit.push_back(pair.second);
   }
   for (const std::size_t i : hit) {
     Vehicle& v = *vehicles_[i];

@@ -67,4 +67,20 @@ double least_separation(CrashRule rule, std::span<const Vec2> start_m, std::span
   }
 }
 
+std::vector<PairSeparation> tick_close_pairs(CrashRule rule, const TickMotion& motion,
+                                             double floor_m, double& least_separation_m) {
+  if (motion.uav.size() < 2) return {};
+  if (!std::isfinite(least_separation_m)) {
+    least_separation_m =
+        least_separation(rule, motion.start_m, motion.end_m, std::max(1.0, floor_m));
+  }
+  auto pairs =
+      pairs_closer_than(rule, motion.start_m, motion.end_m, std::max(least_separation_m, floor_m));
+  for (PairSeparation& p : pairs) {
+    least_separation_m = std::min(least_separation_m, p.separation_m);
+    p.pair = {motion.uav[p.pair.first], motion.uav[p.pair.second]};
+  }
+  return pairs;
+}
+
 }  // namespace uavca

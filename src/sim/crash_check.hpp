@@ -2,6 +2,7 @@
 // Crashes found between samples (SPEC 5): two UAVs closing at 10 m/s move 1 m toward each other
 // every 0.1 s tick and can pass through each other between samples, so the check is the
 // closest approach of their motions over the tick, not their distance at its ends.
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -41,5 +42,28 @@ struct PairSeparation {
 // (> 0) and growing until the closest pair lies inside it.
 [[nodiscard]] double least_separation(CrashRule rule, std::span<const Vec2> start_m,
                                       std::span<const Vec2> end_m, double first_reach_m);
+
+// One tick's motion of the UAVs still flying: which they are (their index in the run) and
+// where each flew from and to.
+struct TickMotion {
+  std::vector<std::size_t> uav;
+  std::vector<Vec2> start_m;
+  std::vector<Vec2> end_m;
+
+  void add(std::size_t uav_index, Vec2 from_m, Vec2 to_m) {
+    uav.push_back(uav_index);
+    start_m.push_back(from_m);
+    end_m.push_back(to_m);
+  }
+};
+
+// The pairs of a tick's UAVs that came closer over it than floor_m (>= 0: a crash or conflict
+// distance), or than least_separation_m, the least separation so far, as their indices in the
+// run (i < j, in the all-pairs loop's order). Only these can add a crash or a conflict or lower
+// the least separation, so a tick looks at no others. least_separation_m is kept here: found
+// exactly on first use (while it is infinite) and lowered by every pair found.
+[[nodiscard]] std::vector<PairSeparation> tick_close_pairs(CrashRule rule, const TickMotion& motion,
+                                                           double floor_m,
+                                                           double& least_separation_m);
 
 }  // namespace uavca

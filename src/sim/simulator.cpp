@@ -424,34 +424,21 @@ class Run {
     // here), the conflict distance (the evaluator's) or the least separation so far can change
     // anything, so only those are found. They come in the all-pairs loop's order, so the crash
     // events, and every metric, are that loop's.
-    std::vector<std::size_t> alive;
-    std::vector<Vec2> start_m;
-    std::vector<Vec2> end_m;
+    TickMotion motion;
     for (std::size_t i = 0; i < flights_.size(); ++i) {
-      if (!flights_[i].airborne) continue;
-      alive.push_back(i);
-      start_m.push_back(before[i].position);
-      end_m.push_back(flights_[i].pose().position);
+      if (flights_[i].airborne) motion.add(i, before[i].position, flights_[i].pose().position);
     }
     const bool crash_here = sim_.crash() == CrashRule::kDistance || evaluator;
-    if (!std::isfinite(metrics_.min_separation_m)) {
-      metrics_.min_separation_m =
-          least_separation(sim_.crash(), start_m, end_m, std::max(1.0, sim_.crash_distance_m));
-    }
-    double reach_m = metrics_.min_separation_m;  // infinite only with fewer than two UAVs
-    if (crash_here) reach_m = std::max(reach_m, sim_.crash_distance_m);
-    if (evaluator) reach_m = std::max(reach_m, detect_.conflict_distance_m);
-    if (alive.size() > 1) {
-      for (const auto& [pair, d] : pairs_closer_than(sim_.crash(), start_m, end_m, reach_m)) {
-        const std::size_t i = alive[pair.first];
-        const std::size_t j = alive[pair.second];
-        metrics_.min_separation_m = std::min(metrics_.min_separation_m, d);
-        if (evaluator && d < detect_.conflict_distance_m) ++conflicts;
-        if (crash_here && d < sim_.crash_distance_m) {
-          add_crash(end, i, j, d);
-          hit.push_back(i);
-          hit.push_back(j);
-        }
+    double floor_m = 0.0;
+    if (crash_here) floor_m = sim_.crash_distance_m;
+    if (evaluator) floor_m = std::max(floor_m, detect_.conflict_distance_m);
+    for (const auto& [pair, d] :
+         tick_close_pairs(sim_.crash(), motion, floor_m, metrics_.min_separation_m)) {
+      if (evaluator && d < detect_.conflict_distance_m) ++conflicts;
+      if (crash_here && d < sim_.crash_distance_m) {
+        add_crash(end, pair.first, pair.second, d);
+        hit.push_back(pair.first);
+        hit.push_back(pair.second);
       }
     }
     count_conflicts(end, conflicts);

@@ -1,6 +1,7 @@
 // The tick's broad phase against brute force: on seeded random motions, pairs_closer_than gives
 // exactly the pairs (and separations, in order) of a loop over all pairs, and least_separation
-// the least over all pairs, under every crash rule.
+// the least over all pairs, under every crash rule; tick_close_pairs, what the simulator and
+// the simulated fleet ask each tick, names the UAVs by their index in the run.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -53,6 +54,40 @@ TEST(TickPairs, LeastSeparationOfFewerThanTwoIsInfinite) {
   const std::vector<Vec2> one{{1.0, 2.0}};
   EXPECT_EQ(least_separation(CrashRule::kDistance, one, one, 1.0),
             std::numeric_limits<double>::infinity());
+}
+
+// The tick of a run whose UAVs 1, 4 and 6 are still flying (the others landed or crashed): the
+// pairs come back under those indices, the least separation is found on first use and then
+// only lowered, and the floor lets pairs farther than it through.
+TEST(TickPairs, ClosePairsNameTheRunsUavsAndKeepTheLeastSeparation) {
+  TickMotion motion;
+  motion.add(1, {0.0, 0.0}, {1.0, 0.0});
+  motion.add(4, {100.0, 0.0}, {99.0, 0.0});  // 98 m from UAV 1 at the tick's end
+  motion.add(6, {0.0, 30.0}, {1.0, 30.0});   // 30 m from UAV 1 all tick
+  double least = std::numeric_limits<double>::infinity();
+  auto pairs = tick_close_pairs(CrashRule::kDistance, motion, 0.0, least);
+  EXPECT_EQ(least, 30.0);
+  // Nothing is closer than the least separation, which only the pair that set it reaches.
+  EXPECT_TRUE(pairs.empty());
+
+  pairs = tick_close_pairs(CrashRule::kDistance, motion, 99.0, least);
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(pairs[0].pair, (IndexPair{1, 4}));
+  EXPECT_EQ(pairs[0].separation_m, 98.0);
+  EXPECT_EQ(pairs[1].pair, (IndexPair{1, 6}));
+  EXPECT_EQ(least, 30.0);
+
+  least = 50.0;  // a closer pair earlier in the run
+  pairs = tick_close_pairs(CrashRule::kDistance, motion, 0.0, least);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0].pair, (IndexPair{1, 6}));
+  EXPECT_EQ(least, 30.0);
+
+  TickMotion alone;
+  alone.add(3, {0.0, 0.0}, {1.0, 0.0});
+  least = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(tick_close_pairs(CrashRule::kDistance, alone, 10.0, least).empty());
+  EXPECT_EQ(least, std::numeric_limits<double>::infinity());
 }
 
 }  // namespace
