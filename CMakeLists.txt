@@ -40,6 +40,10 @@ if(UAVCA_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
+# valgrind's memcheck (scripts/memcheck.sh): every test binary runs under it, and so does every
+# `uavca` an end-to-end test starts; an error, or a leak, fails the test (tests/CMakeLists.txt).
+option(UAVCA_MEMCHECK "Run every GoogleTest suite under valgrind's memcheck" OFF)
+
 # libFuzzer fuzz targets for the readers of untrusted input (fuzz/, run by scripts/fuzz.sh).
 # Clang only; every library is instrumented for coverage and the sanitizers, so the flags are
 # global. A UBSan report aborts, or libFuzzer would not count it as a finding.

@@ -2,8 +2,20 @@
 # real `uavca` binary. Every test is registered with CTest through gtest_discover_tests.
 include(GoogleTest)
 
-# Under the sanitizers everything runs several times slower; a test's time limit grows with it.
-if(UAVCA_SANITIZE)
+# Under the sanitizers everything runs several times slower, and under valgrind some tens of
+# times; a test's time limit grows with it.
+if(UAVCA_MEMCHECK)
+  set(uavca_slowdown 60)
+  # Every test binary (and its discovery) runs under memcheck, and so do the children it
+  # starts (through the shell), but for python, node, chromium and mpirun. Exit status 99 marks
+  # an error; definite and indirect leaks are errors.
+  find_program(UAVCA_VALGRIND valgrind REQUIRED)
+  set(CMAKE_CROSSCOMPILING_EMULATOR
+      ${UAVCA_VALGRIND} --tool=memcheck --error-exitcode=99 --leak-check=full
+      --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
+      --trace-children=yes --trace-children-skip=*python*,*node*,*chromium*,*npm*,*npx*,*mpirun*,*orterun*
+      --num-callers=30 --quiet)
+elseif(UAVCA_SANITIZE)
   set(uavca_slowdown 8)
 else()
   set(uavca_slowdown 1)
@@ -16,7 +28,7 @@ function(uavca_test name)
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # The mdp planner's policy cache goes into the build folder, never the user's.
-  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(${name} NO_PRETTY_VALUES DISCOVERY_TIMEOUT 600
                        PROPERTIES TIMEOUT ${uavca_test_timeout}
                        ENVIRONMENT "UAVCA_CACHE_DIR=${CMAKE_BINARY_DIR}/cache")
 endfunction()
