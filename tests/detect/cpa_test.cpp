@@ -15,6 +15,10 @@ struct CpaCase {
   Vec2 miss_vector;
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const CpaCase& c, std::ostream* os) { *os << c.name; }
+
 class ClosestApproachTable : public testing::TestWithParam<CpaCase> {};
 
 TEST_P(ClosestApproachTable, MatchesHandArithmetic) {

@@ -11,6 +11,10 @@ struct BadScenario {
   std::vector<std::string> must_name;
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const BadScenario& b, std::ostream* os) { *os << b.name; }
+
 // A valid first UAV "alpha" and a second UAV "bravo" written by each case.
 std::string bravo(const std::string& uav, const std::string& top = "") {
   return "{" + top + R"("uavs":[{"id":"alpha","start":[10,10],"waypoints":[[20,20]]},)" + uav +

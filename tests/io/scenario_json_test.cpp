@@ -119,6 +119,10 @@ struct BadInput {
   std::vector<std::string> must_name;  // substrings the message must hold
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name; }
+
 class ParseScenarioRejects : public testing::TestWithParam<BadInput> {};
 
 TEST_P(ParseScenarioRejects, WithAMessageNamingTheFieldAndTheUav) {

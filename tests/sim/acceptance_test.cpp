@@ -20,6 +20,12 @@ struct Acceptance {
   double aggressive_at_least;
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const Acceptance& a, std::ostream* os) {
+  *os << a.uavs << " UAVs in " << a.field_m << " m";
+}
+
 class PlannerAcceptance : public testing::TestWithParam<Acceptance> {};
 
 TEST_P(PlannerAcceptance, BothHeuristicsBeatStraightFlight) {

@@ -44,6 +44,10 @@ struct Encounter {
   const std::vector<UavMission>* uavs;
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const Encounter& e, std::ostream* os) { *os << e.planner << ' ' << e.name; }
+
 class PotentialFieldEncounter : public testing::TestWithParam<Encounter> {};
 
 TEST_P(PotentialFieldEncounter, NoCrashAndEveryMissionCompleted) {

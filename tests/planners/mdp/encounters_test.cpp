@@ -47,6 +47,10 @@ struct Encounter {
   double deviation_max;     // allowed
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const Encounter& e, std::ostream* os) { *os << e.name; }
+
 class MdpEncounter : public testing::TestWithParam<Encounter> {};
 
 TEST_P(MdpEncounter, NoCrashAndEveryMissionCompleted) {

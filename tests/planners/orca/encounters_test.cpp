@@ -45,6 +45,10 @@ struct Encounter {
   double min_separation_m;  // what the encounter must keep at least
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const Encounter& e, std::ostream* os) { *os << e.name; }
+
 // A pair on a collision course keeps at least the combined radius less what a fixed-wing UAV
 // cannot turn away in time; crowds (four-way, ring) are allowed less, still far from a crash.
 const double kPairSeparation_m = 1.5 * OrcaParams{}.radius_m;

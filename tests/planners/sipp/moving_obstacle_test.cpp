@@ -30,6 +30,13 @@ struct ChordCase {
   double radius_m;
 };
 
+// Without this, gtest prints the value's bytes, padding and string buffers included, which
+// reads uninitialised memory (valgrind's memcheck reports it).
+void PrintTo(const ChordCase& c, std::ostream* os) {
+  *os << "x0 " << c.x0_m << " m, " << c.speed_mps << " m/s, offset " << c.offset_m << " m, radius "
+      << c.radius_m << " m";
+}
+
 class PassageChord : public testing::TestWithParam<ChordCase> {};
 
 TEST_P(PassageChord, UnsafeTimesAreTheAnalyticChord) {
