@@ -15,6 +15,7 @@
 
 #include "core/angle.hpp"
 #include "core/rng.hpp"
+#include "planners/mdp/policy.hpp"
 #include "planners/registry.hpp"
 
 namespace uavca {
@@ -142,6 +143,19 @@ BENCHMARK_CAPTURE(BM_Decision, pca, "pca")->Apply(scaling_args);
 BENCHMARK_CAPTURE(BM_Decision, mdp, "mdp")->Apply(decision_args);
 BENCHMARK_CAPTURE(BM_Decision, sipp, "sipp")->Apply(decision_args);
 BENCHMARK_CAPTURE(BM_Decision, cooperative, "cooperative")->Apply(decision_args);
+
+// The mdp planner's policy solved from nothing: value iteration over the default encounter model
+// (41 x 41 x 24 states), what `uavca mdp-solve` and a cold policy cache cost.
+void BM_MdpPolicySolve(benchmark::State& state) {
+  int iterations = 0;
+  for (auto _ : state) {
+    const Policy policy = solve_policy(MdpParams{});
+    iterations = policy.solve_info().iterations;
+    benchmark::DoNotOptimize(policy);
+  }
+  state.counters["sweeps"] = iterations;
+}
+BENCHMARK(BM_MdpPolicySolve)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace uavca

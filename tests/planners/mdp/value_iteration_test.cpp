@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "core/angle.hpp"
@@ -45,15 +44,11 @@ TEST(ValueIteration, TooFewSweepsIsAnInputErrorNamingTheKey) {
   }
 }
 
-TEST(ValueIteration, TheDefaultModelSolvesInSeconds) {
-  const auto started = std::chrono::steady_clock::now();
+// How long the solve takes is BM_MdpPolicySolve's (bench/planning_bench.cpp), not a test's.
+TEST(ValueIteration, TheDefaultModelConverges) {
   const Policy& policy = mdp_test::default_policy();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   EXPECT_EQ(policy.model().state_count(), 41u * 41u * 24u);
   EXPECT_LT(policy.solve_info().residual, MdpParams{}.tolerance);
-  EXPECT_LT(seconds, 10.0);  // about 0.5 s in a Release build
-  RecordProperty("solve_s", std::to_string(seconds));
   RecordProperty("iterations", policy.solve_info().iterations);
 }
 

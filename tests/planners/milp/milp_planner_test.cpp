@@ -27,9 +27,17 @@ const Field kField{500.0, 5.0};
 const UavSpec kSpec{};
 constexpr double kTol = 1e-6;
 
+// The defaults, with only the node budget deciding where a solve stops. The wall-clock safety
+// net behind it would make these results depend on the machine's speed: under valgrind, some
+// fifty times slower, it cut solves short.
+MilpParams by_nodes(MilpParams p = {}) {
+  p.time_limit_ms = 1e7;
+  return p;
+}
+
 // The thesis's 1 s step over 10 s: the numbers below are worked out for it.
 MilpParams one_second_steps(SpeedModel speed_model) {
-  MilpParams p;
+  MilpParams p = by_nodes();
   p.dt_s = 1.0;
   p.horizon_s = 10.0;
   p.speed_model = int(speed_model);
@@ -221,7 +229,7 @@ PlanRequest request(const Pose& own, Vec2 goal, std::span<const Track> intruders
 }
 
 TEST(MilpPlanner, PlansAroundACrossingIntruderToTheGoal) {
-  const MilpParams params;
+  const MilpParams params = by_nodes();
   MilpPlanner planner{params};
   const PlanResult r =
       planner.plan(request({{100, 250}, deg_to_rad(90)}, {400, 250}, kBlockers[0]));
@@ -265,7 +273,7 @@ TEST(MilpPlanner, UnavoidableIntrusionIsAFallbackWithTheLeastIntrusivePath) {
   EXPECT_EQ(proved.status, PlanStatus::kNoPath);
   EXPECT_EQ(proved.path_m.size(), std::size_t(generous.steps()));  // the horizon, not the goal
   // Within the default budget it is not proved: the budget ran out, the best plan so far kept.
-  MilpPlanner budgeted{MilpParams{}};
+  MilpPlanner budgeted{by_nodes()};
   const PlanResult cut = budgeted.plan(req);
   EXPECT_EQ(cut.status, PlanStatus::kBudgetExhausted);
   EXPECT_EQ(cut.path_m.size(), std::size_t(generous.steps()));
@@ -285,8 +293,8 @@ TEST(MilpPlanner, ZeroBudgetIsBudgetExhausted) {
 TEST(MilpPlanner, SameRequestSamePlan) {
   const std::vector<Track> intruders{{{150, 200}, {0, 5}}, {{200, 260}, {-5, 0}}};
   const PlanRequest req = request({{100, 250}, deg_to_rad(80)}, {400, 250}, intruders);
-  MilpPlanner a{MilpParams{}};
-  MilpPlanner b{MilpParams{}};
+  MilpPlanner a{by_nodes()};
+  MilpPlanner b{by_nodes()};
   const PlanResult ra = a.plan(req);
   const PlanResult rb = b.plan(req);
   EXPECT_EQ(ra.status, rb.status);
@@ -295,7 +303,7 @@ TEST(MilpPlanner, SameRequestSamePlan) {
 }
 
 TEST(MilpPlanner, PrintsNothing) {
-  MilpParams params;
+  MilpParams params = by_nodes();
   params.speed_model = int(SpeedModel::kFaces);
   params.node_limit = 20;
   MilpPlanner planner{params};
@@ -330,7 +338,7 @@ TEST(MilpParams, TableChecksNamesAndRanges) {
 }
 
 TEST(JointPlan, HeadOnPairSeparatedByOneModel) {
-  const MilpParams params;
+  const MilpParams params = by_nodes();
   const std::vector<MilpAgent> agents{agent({200, 250}, 90, {400, 250}),
                                       agent({300, 250}, 270, {100, 250})};
   const JointPlan plan = solve_joint(agents, {}, kField, params);
@@ -357,7 +365,7 @@ std::vector<MilpAgent> ring(int n) {
 }
 
 TEST(JointPlan, ModelGrowsWithThePairsOfAgents) {
-  const MilpParams params;
+  const MilpParams params = by_nodes();
   const auto two = solve_joint(ring(2), {}, kField, params);
   const auto four = solve_joint(ring(4), {}, kField, params);
   ASSERT_TRUE(has_solution(four.outcome));
@@ -388,7 +396,7 @@ const Scenario kHeadOn = pair_scenario({100, 250}, {400, 250}, {400, 250}, {100,
 const Scenario kCrossing = pair_scenario({100, 250}, {400, 250}, {250, 100}, {250, 400});
 
 TEST(MilpEndToEnd, HeadOnSurvives) {
-  const RunMetrics m = fly(kHeadOn, {});
+  const RunMetrics m = fly(kHeadOn, by_nodes());
   EXPECT_EQ(m.crashes, 0);
   EXPECT_EQ(m.missions_completed, 2);
   EXPECT_GT(m.planner_calls, 0);
@@ -396,7 +404,7 @@ TEST(MilpEndToEnd, HeadOnSurvives) {
 }
 
 TEST(MilpEndToEnd, CrossingSurvives) {
-  const RunMetrics m = fly(kCrossing, {});
+  const RunMetrics m = fly(kCrossing, by_nodes());
   EXPECT_EQ(m.crashes, 0);
   EXPECT_EQ(m.missions_completed, 2);
   EXPECT_GT(m.planner_calls, 0);
@@ -404,9 +412,9 @@ TEST(MilpEndToEnd, CrossingSurvives) {
 }
 
 TEST(MilpEndToEnd, CooperativeAndFaceModelsSurviveHeadOnAndCrossing) {
-  MilpParams cooperative;
+  MilpParams cooperative = by_nodes();
   cooperative.cooperative = true;
-  MilpParams faces;
+  MilpParams faces = by_nodes();
   faces.speed_model = int(SpeedModel::kFaces);
   faces.node_limit = 20;
   for (const MilpParams& p : {cooperative, faces}) {
