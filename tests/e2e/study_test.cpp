@@ -2,6 +2,8 @@
 // number of workers, a study killed with SIGKILL resumes to the uninterrupted result, shards
 // merged equal the whole, and the store refuses what it must.
 #include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
 
 #include <chrono>
 #include <thread>
@@ -36,6 +38,25 @@ std::string without_timings(const std::string& csv) {
     out += "\n";
   }
   return out;
+}
+
+// How many runs a study's store holds, read while the study writes it (the store is in WAL
+// mode, so a reader and the writer do not block each other): 0 until there is one.
+long long stored_runs(const fs::path& db) {
+  if (!fs::exists(db)) return 0;
+  sqlite3* handle = nullptr;
+  long long count = 0;
+  if (sqlite3_open_v2(db.c_str(), &handle, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+    sqlite3_busy_timeout(handle, 1000);
+    sqlite3_stmt* query = nullptr;
+    if (sqlite3_prepare_v2(handle, "SELECT count(*) FROM runs", -1, &query, nullptr) == SQLITE_OK &&
+        sqlite3_step(query) == SQLITE_ROW) {
+      count = sqlite3_column_int64(query, 0);
+    }
+    sqlite3_finalize(query);
+  }
+  sqlite3_close(handle);
+  return count;
 }
 
 class Study : public CliTest {
@@ -104,7 +125,8 @@ TEST_F(Study, RunningAgainSkipsFinishedRuns) {
 }
 
 TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
-  // About 2 s of work on 2 cores, so that a kill after 1 s lands mid-way.
+  // About 2 s of work on 2 cores, stored every half second: a kill after the first store lands
+  // mid-way.
   const std::string grid = "--scenarios 60 --uavs 16 --fields 500 --no-report --jobs 2";
   // The uninterrupted study is re-checked (--check); the killed and resumed one must equal it,
   // so its runs are the same checked runs (checking them again would double this test's time).
@@ -120,10 +142,20 @@ TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
             "500", "--no-report", "--jobs", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
     std::_Exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-  ::kill(pid, SIGKILL);
+  // Killed as soon as its store holds a run, so that it dies mid-way however slow the machine
+  // is (the sanitizers, valgrind, a loaded CI): a fixed delay had landed before the first run.
+  const fs::path db = fs::path(path("killed")) / "results.sqlite";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(30);
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  bool ended = false;
+  while (stored_runs(db) == 0 && std::chrono::steady_clock::now() < deadline) {
+    if ((ended = ::waitpid(pid, &status, WNOHANG) == pid)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
   EXPECT_TRUE(WIFSIGNALED(status)) << "the study ended before the kill";
 
   const CliResult resumed = run("study " + grid + " --out " + quoted(path("killed")));
