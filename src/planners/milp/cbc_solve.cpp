@@ -7,6 +7,16 @@
 #include <cmath>
 
 namespace uavca {
+
+// Under valgrind (-DUAVCA_MEMCHECK=ON) everything runs some tens of times slower, and the
+// wall-clock safety net stretches 60-fold with it, as the tests' time limits do: so it stays
+// far behind the node budget there too, and never decides a plan.
+#ifdef UAVCA_WALL_CLOCK_STRETCH
+constexpr double kWallClockStretch = UAVCA_WALL_CLOCK_STRETCH;
+#else
+constexpr double kWallClockStretch = 1.0;
+#endif
+
 namespace {
 
 // CLP's infinity is a large finite number; ours is the IEEE one.
@@ -54,7 +64,7 @@ MipSolution solve_with_cbc(const MixedIntegerProgram& program, const MipLimits& 
   model.setNumberBeforeTrust(0);
   // Wall-clock time: CBC's default, process CPU time, counts every thread of a parallel study.
   model.setUseElapsedTime(true);
-  model.setMaximumSeconds(limits.time_limit_ms / 1000.0);
+  model.setMaximumSeconds(limits.time_limit_ms / 1000.0 * kWallClockStretch);
   if (!start.empty() && int(start.size()) == columns) {
     // The caller checked it (CBC's own check would solve one more LP); CBC's objective has no
     // constant.

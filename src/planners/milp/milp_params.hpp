@@ -71,7 +71,8 @@ struct MilpParams {
   // on the machine's speed and load, and studies must not (the same seed gives the same results
   // at any thread count). So it sits far above what the node budget costs: a single-UAV solve
   // of 50 nodes took at most 50 ms and a joint one of 8 UAVs 49 ms, on 2 cores shared with
-  // other work; 1 s leaves room for 8 study workers on those 2 cores.
+  // other work; 1 s leaves room for 8 study workers on those 2 cores. (Under valgrind it is
+  // stretched 60-fold, in cbc_solve.cpp.)
   double time_limit_ms = 1000.0;
   // Cooperative mode (thesis 2.3.1: "each aircraft's path is optimized based on the expected
   // paths of the other competing but cooperative UAVs"): the nearest intruders become agents of
