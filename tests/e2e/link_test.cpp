@@ -5,6 +5,7 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
+#include <chrono>
 #include <random>
 #include <thread>
 
@@ -65,6 +66,21 @@ TEST_F(LinkTest, LinkUploadsAnAvoidanceMissionAndTheVehiclesFlyIt) {
   EXPECT_EQ(link["frames"]["bad_checksum"], 0);
 }
 
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Whether `done` comes true within five minutes, asked every 20 ms.
+template <class Done>
+bool eventually(const Done& done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 // Random datagrams at the link's port: counted and dropped, and the link still exits cleanly.
 TEST_F(LinkTest, JunkOnThePortIsCountedAndDropped) {
   const int port = test_port(3);
@@ -72,7 +88,10 @@ TEST_F(LinkTest, JunkOnThePortIsCountedAndDropped) {
       quoted(UAVCA_BINARY) + " link --listen udp:127.0.0.1:" + std::to_string(port) +
       " --duration 2 >" + quoted(path("out.json")) + " 2>" + quoted(path("err.txt")) + " &";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  // Sent once the link says it listens, and read once it has written its summary: however slow
+  // the machine (valgrind, a loaded CI), not after fixed delays.
+  ASSERT_TRUE(eventually([&] { return contains(read_all(path("err.txt")), "listening on"); }))
+      << read_all(path("err.txt"));
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in to{};
   to.sin_family = AF_INET;
@@ -86,9 +105,8 @@ TEST_F(LinkTest, JunkOnThePortIsCountedAndDropped) {
     (void)::sendto(fd, junk.data(), junk.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof(to));
   }
   ::close(fd);
-  for (int i = 0; i < 100 && read_all(path("out.json")).find('}') == std::string::npos; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  ASSERT_TRUE(eventually([&] { return contains(read_all(path("out.json")), "}"); }))
+      << read_all(path("err.txt"));
   const auto out = nlohmann::json::parse(read_all(path("out.json")));
   const auto& frames = out["frames"];
   EXPECT_GT(frames["junk_bytes"].get<int>() + frames["bad_checksum"].get<int>() +
