@@ -6,12 +6,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace uavca::e2e {
@@ -41,6 +43,18 @@ inline std::string read_all(const fs::path& p) {
   std::ostringstream buf;
   buf << in.rdbuf();
   return buf.str();
+}
+
+// Whether `done` comes true within `patience`, asked every 10 ms: how these tests wait for a
+// process they started, however slow the machine (the sanitizers, valgrind, a loaded CI).
+template <class Done>
+bool eventually(const Done& done, std::chrono::minutes patience = std::chrono::minutes(5)) {
+  const auto deadline = std::chrono::steady_clock::now() + patience;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
 }
 
 class CliTest : public testing::Test {

@@ -5,9 +5,7 @@
 #include <netinet/in.h>
 #include <sys/socket.h>
 
-#include <chrono>
 #include <random>
-#include <thread>
 
 #include "cli.hpp"
 
@@ -68,17 +66,6 @@ TEST_F(LinkTest, LinkUploadsAnAvoidanceMissionAndTheVehiclesFlyIt) {
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
-}
-
-// Whether `done` comes true within five minutes, asked every 20 ms.
-template <class Done>
-bool eventually(const Done& done) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return true;
 }
 
 // Random datagrams at the link's port: counted and dropped, and the link still exits cleanly.

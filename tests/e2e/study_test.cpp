@@ -6,7 +6,6 @@
 #include <sys/wait.h>
 
 #include <chrono>
-#include <thread>
 
 #include "e2e/cli.hpp"
 
@@ -145,13 +144,11 @@ TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
   // Killed as soon as its store holds a run, so that it dies mid-way however slow the machine
   // is (the sanitizers, valgrind, a loaded CI): a fixed delay had landed before the first run.
   const fs::path db = fs::path(path("killed")) / "results.sqlite";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(30);
   int status = 0;
   bool ended = false;
-  while (stored_runs(db) == 0 && std::chrono::steady_clock::now() < deadline) {
-    if ((ended = ::waitpid(pid, &status, WNOHANG) == pid)) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  (void)eventually(
+      [&] { return (ended = ::waitpid(pid, &status, WNOHANG) == pid) || stored_runs(db) > 0; },
+      std::chrono::minutes(30));
   if (!ended) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &status, 0);
