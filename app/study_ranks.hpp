@@ -40,8 +40,10 @@ class StudyRanks {
  private:
   int rank_ = 0;
   int size_ = 1;
+#ifdef UAVCA_WITH_MPI  // only a build with MPI reads them
   bool mpi_ = false;
   int ranks_done_ = 0;
+#endif
   std::size_t total_ = 0;
 };
 

@@ -1,6 +1,7 @@
 function(uavca_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
   add_library(uavca_${name} STATIC ${M_SOURCES})
+  target_compile_options(uavca_${name} PRIVATE ${UAVCA_SANITIZE_OPTIMISATION})
   add_library(uavca::${name} ALIAS uavca_${name})
   target_include_directories(uavca_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(uavca_${name} PUBLIC ${M_DEPS})
@@ -49,6 +50,14 @@ string(FIND "${UAVCA_VIEWER_HTML}" "/*UAVCA_TRACE*/" uavca_viewer_slot)
 if(uavca_viewer_slot EQUAL -1)
   message(FATAL_ERROR "viewer/replay.html has no /*UAVCA_TRACE*/ slot")
 endif()
+# In pieces of at most 16,000 characters: ISO C++ asks compilers to take string literals of
+# 65,536 characters only, and clang's -Wpedantic says so of a longer one.
+string(LENGTH "${UAVCA_VIEWER_HTML}" uavca_viewer_length)
+set(UAVCA_VIEWER_PIECES "")
+foreach(offset RANGE 0 ${uavca_viewer_length} 16000)
+  string(SUBSTRING "${UAVCA_VIEWER_HTML}" ${offset} 16000 uavca_viewer_piece)
+  string(APPEND UAVCA_VIEWER_PIECES "      R\"uavca_viewer(${uavca_viewer_piece})uavca_viewer\",\n")
+endforeach()
 configure_file(io/viewer_template.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp @ONLY)
 uavca_module(io SOURCES io/scenario_json.cpp io/result_json.cpp io/trace_json.cpp
              io/results_store.cpp io/replay_pack.cpp io/replay_html.cpp io/course_file.cpp io/course_folder.cpp io/qgc_wpl.cpp io/kml.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp

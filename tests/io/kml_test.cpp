@@ -6,11 +6,12 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "support/auburn_origin.hpp"
 
 namespace uavca {
 namespace {
 
-constexpr GeoOrigin kAuburn{32.6, -85.49};
+using testing_support::kAuburn;
 
 constexpr const char* kTrace = R"({"format":"uavca-trace","version":1,"uavs":[
   {"id":"a","samples":{"t":[0,0.1,59.9999],"x":[100,100.5,101],"y":[250,250,250]}},

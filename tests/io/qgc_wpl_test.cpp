@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "support/auburn_origin.hpp"
 
 namespace uavca {
 namespace {
 
-constexpr GeoOrigin kAuburn{32.6, -85.49};
+using testing_support::kAuburn;
 
 UavMission mission() {
   UavMission m;

@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "core/angle.hpp"
+#include "support/thesis_field.hpp"
 #include "world/field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 
 struct Encounter {
   Vec2 own_m;
@@ -26,7 +27,7 @@ struct Encounter {
 
 PlanRequest request_of(const Encounter& s) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.now_s = 0.0;
   r.step_s = 1.0;
   r.own = {s.own_m, s.heading_rad};
@@ -47,13 +48,13 @@ struct Visit {
 // cell: every point but the last is a cell centre; the last is the goal, in the goal's cell.
 std::vector<Visit> visits_of(const PlanRequest& r, const PlanResult& plan) {
   std::vector<Visit> out;
-  const Cell start = kField.cell_of(r.own.position);
+  const Cell start = kThesisField.cell_of(r.own.position);
   out.push_back({start, 0});
-  Vec2 prev = kField.center_of(start);
+  Vec2 prev = kThesisField.center_of(start);
   double arc_m = 0.0;
   for (std::size_t i = 0; i < plan.path_m.size(); ++i) {
-    const Cell c = kField.cell_of(plan.path_m[i]);
-    const Vec2 centre = kField.center_of(c);
+    const Cell c = kThesisField.cell_of(plan.path_m[i]);
+    const Vec2 centre = kThesisField.center_of(c);
     arc_m += distance(prev, centre);
     prev = centre;
     out.push_back({c, int(std::lround(arc_m / r.spec.speed_mps / r.step_s))});
@@ -63,8 +64,8 @@ std::vector<Visit> visits_of(const PlanRequest& r, const PlanResult& plan) {
 
 std::optional<Cell> intruder_cell(const Track& t, int step, double step_s) {
   const Vec2 p = t.position_m + t.velocity_mps * (step * step_s);
-  if (!kField.contains(p)) return std::nullopt;
-  return kField.cell_of(p);
+  if (!kThesisField.contains(p)) return std::nullopt;
+  return kThesisField.cell_of(p);
 }
 
 // The path's structure: 8-neighbour moves turning at most 45 degrees at a time, from the
@@ -175,7 +176,7 @@ TEST_P(AstarBothHeuristics, SwappingCellsWithAnIntruderIsAvoided) {
   const PlanResult plan = planner.plan(r);
   ASSERT_EQ(plan.status, PlanStatus::kPlanned);
   ASSERT_FALSE(plan.path_m.empty());
-  EXPECT_NE(kField.cell_of(plan.path_m[0]), (Cell{21, 50}));
+  EXPECT_NE(kThesisField.cell_of(plan.path_m[0]), (Cell{21, 50}));
   const auto v = visits_of(r, plan);
   expect_grid_moves(r, v);
   expect_avoids(r, v);

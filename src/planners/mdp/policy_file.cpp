@@ -151,20 +151,25 @@ Policy decode_policy(std::string_view bytes, const MdpParams& expected, std::str
     differences += what;
   };
   const auto wanted = model_values(expected);
-  for (const auto& [name, value] : wanted) {
+  // Plain loop variables, not structured bindings: clang 14 (the sanitizer and fuzz builds)
+  // cannot capture a binding in a lambda.
+  for (const auto& want : wanted) {
+    const auto& name = want.first;
     const auto it =
         std::find_if(stored.begin(), stored.end(), [&](const auto& s) { return s.first == name; });
     if (it == stored.end()) {
       add(std::string(name) + " missing");
-    } else if (std::bit_cast<std::uint64_t>(it->second) != std::bit_cast<std::uint64_t>(value)) {
-      add(std::string(name) + " is " + exact(it->second) + " in the file, " + exact(value) +
+    } else if (std::bit_cast<std::uint64_t>(it->second) !=
+               std::bit_cast<std::uint64_t>(want.second)) {
+      add(std::string(name) + " is " + exact(it->second) + " in the file, " + exact(want.second) +
           " in the planner");
     }
   }
-  for (const auto& [name, value] : stored) {
+  for (const auto& have : stored) {
+    const auto& name = have.first;
     const bool known =
         std::any_of(wanted.begin(), wanted.end(), [&](const auto& w) { return w.first == name; });
-    if (!known) add("unknown parameter " + name + "=" + exact(value));
+    if (!known) add("unknown parameter " + name + "=" + exact(have.second));
   }
   if (!differences.empty()) r.fail("solved with other model parameters: " + differences);
 

@@ -8,15 +8,16 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 
 PlanRequest east_bound(const std::vector<Track>& intruders) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = {{250.0, 250.0}, deg_to_rad(90.0)};
   r.own_velocity_mps = {5.0, 0.0};
   r.goal_m = {350.0, 250.0};
@@ -48,7 +49,7 @@ TEST(ApfForce, VanishesBeyondTheInfluenceDistance) {
   params.lead_s = 0.0;
   const std::vector<Track> far{{{250.0, 250.0 - params.influence_m - 1.0}, {5.0, 0.0}}};
   EXPECT_EQ(apf_repulsion(east_bound(far), params), Vec2{});
-  EXPECT_EQ(apf_resultant(east_bound(far), params), Vec2(1.0, 0.0));
+  EXPECT_EQ(apf_resultant(east_bound(far), params), (Vec2{1.0, 0.0}));
   const std::vector<Track> near{{{250.0, 250.0 - params.influence_m + 1.0}, {5.0, 0.0}}};
   EXPECT_GT(norm(apf_repulsion(east_bound(near), params)), 0.0);
 }

@@ -8,15 +8,16 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 
 PlanRequest north_bound(Vec2 own_m, const std::vector<Track>& intruders) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = {own_m, 0.0};
   r.own_velocity_mps = {0.0, 5.0};
   r.goal_m = own_m + Vec2{0.0, 200.0};  // beyond the growth range: own field at base size

@@ -13,11 +13,12 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 constexpr double kSpeed_mps = 5.0;
 
 // A straight claim from `from` along `velocity`, sampled every second for `seconds`, as the
@@ -39,7 +40,7 @@ struct World {
 // The UAV at (100, 250) flying east to (400, 250), its own claim the straight line.
 World east_bound() {
   World w;
-  w.request.field = &kField;
+  w.request.field = &kThesisField;
   w.request.own = {{100.0, 250.0}, deg_to_rad(90.0)};
   w.request.own_velocity_mps = {kSpeed_mps, 0.0};
   w.request.goal_m = {400.0, 250.0};

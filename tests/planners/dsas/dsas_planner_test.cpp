@@ -16,11 +16,12 @@
 #include "core/error.hpp"
 #include "planners/dsas/leg_separation.hpp"
 #include "sim/simulator.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 constexpr double kEast = 0.5 * kPi;
 
 struct Encounter {
@@ -33,7 +34,7 @@ struct Encounter {
 
 PlanRequest request_of(const Encounter& s) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = {s.own_m, s.heading_rad};
   r.spec = s.spec;
   r.own_velocity_mps = heading_unit(s.heading_rad) * r.spec.speed_mps;
@@ -241,7 +242,7 @@ TEST(Dsas, LegsStayOffTheFieldsEdge) {
   ASSERT_FALSE(plan.path_m.empty());
   for (std::size_t i = 0; i + 1 < plan.path_m.size(); ++i) {
     const Vec2 q = plan.path_m[i];
-    const double depth = std::min({q.x, q.y, kField.size_m - q.x, kField.size_m - q.y});
+    const double depth = std::min({q.x, q.y, kThesisField.size_m - q.x, kThesisField.size_m - q.y});
     EXPECT_GE(depth, std::min(p.edge_margin_m, 30.0) - 1e-6) << "point " << i;
   }
   expect_separation(r, plan, p.separation_m, p.horizon_s);

@@ -14,7 +14,7 @@
 namespace uavca {
 namespace {
 
-constexpr double kEast = 0.5 * kPi;
+using mdp_test::kEast;
 
 TEST(RelativeState, BodyFrameOfTheOwnUav) {
   // Own flying east; the intruder 100 m east of it flying west: dead ahead, head-on.

@@ -12,16 +12,17 @@
 #include "core/error.hpp"
 #include "mdp_test_support.hpp"
 #include "planners/mdp/policy_file.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
-constexpr double kEast = 0.5 * kPi;
+using mdp_test::kEast;
+using testing_support::kThesisField;
 
 PlanRequest request_at(Pose own, Vec2 goal, const std::vector<Track>& intruders) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = own;
   r.own_velocity_mps = heading_unit(own.heading_rad) * r.spec.speed_mps;
   r.goal_m = goal;

@@ -11,10 +11,13 @@
 #include <string>
 #include <system_error>
 
+#include "core/angle.hpp"
 #include "planners/mdp/mdp_params.hpp"
 #include "planners/mdp/policy.hpp"
 
 namespace uavca::mdp_test {
+
+inline constexpr double kEast = 0.5 * kPi;  // a heading, clockwise from north
 
 // 20 m cells over +-160 m and 16 headings: 4,624 states.
 inline MdpParams coarse_params() {

@@ -19,11 +19,12 @@
 #include "planners/milp/joint_plan.hpp"
 #include "planners/milp/manoeuvres.hpp"
 #include "sim/simulator.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 const UavSpec kSpec{};
 constexpr double kTol = 1e-6;
 
@@ -63,7 +64,7 @@ Solved solve(const std::vector<MilpAgent>& agents, const std::vector<Track>& int
   if (params.speed_model == int(SpeedModel::kWindow)) {
     unwindowed.speed_model = int(SpeedModel::kNone);
   }
-  const HorizonModel plain = build_horizon_model(agents, intruders, kField, unwindowed);
+  const HorizonModel plain = build_horizon_model(agents, intruders, kThesisField, unwindowed);
   double best = kNoBound;
   for (const Flight& f : candidate_manoeuvres(agents[0], params)) {
     const std::vector<Flight> flights{f};
@@ -73,7 +74,7 @@ Solved solve(const std::vector<MilpAgent>& agents, const std::vector<Track>& int
       s.start = flights;
     }
   }
-  s.model = build_horizon_model(agents, intruders, kField, params, s.start);
+  s.model = build_horizon_model(agents, intruders, kThesisField, params, s.start);
   const auto x = complete_solution(s.model, s.start);
   EXPECT_TRUE(s.model.program.is_feasible(x, 1e-9));
   s.solution = solve_with_cbc(s.model.program, {params.node_limit, params.time_limit_ms}, x);
@@ -194,7 +195,7 @@ TEST(MilpModel, FarIntrudersAddNoDisjunctions) {
   const MilpParams params = one_second_steps(SpeedModel::kWindow);
   const std::vector<MilpAgent> agents{agent({100, 250}, 90, {400, 250})};
   const std::vector<Track> far{{{400, 400}, {0, -5}}};
-  const HorizonModel m = build_horizon_model(agents, far, kField, params);
+  const HorizonModel m = build_horizon_model(agents, far, kThesisField, params);
   EXPECT_TRUE(m.separations.empty());
   EXPECT_EQ(m.program.integer_columns(), 0);
 }
@@ -207,7 +208,7 @@ TEST(MilpModel, EveryCandidateManoeuvreIsFlyable) {
     MilpParams plain = params;
     plain.speed_model = int(sm == SpeedModel::kWindow ? SpeedModel::kNone : sm);
     const std::vector<MilpAgent> agents{a};
-    const HorizonModel m = build_horizon_model(agents, {}, kField, plain);
+    const HorizonModel m = build_horizon_model(agents, {}, kThesisField, plain);
     const auto candidates = candidate_manoeuvres(a, params);
     EXPECT_GE(candidates.size(), 15u);
     for (const Flight& f : candidates) {
@@ -219,7 +220,7 @@ TEST(MilpModel, EveryCandidateManoeuvreIsFlyable) {
 
 PlanRequest request(const Pose& own, Vec2 goal, std::span<const Track> intruders) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = own;
   r.spec = kSpec;
   r.own_velocity_mps = heading_unit(own.heading_rad) * kSpec.speed_mps;
@@ -341,7 +342,7 @@ TEST(JointPlan, HeadOnPairSeparatedByOneModel) {
   const MilpParams params = by_nodes();
   const std::vector<MilpAgent> agents{agent({200, 250}, 90, {400, 250}),
                                       agent({300, 250}, 270, {100, 250})};
-  const JointPlan plan = solve_joint(agents, {}, kField, params);
+  const JointPlan plan = solve_joint(agents, {}, kThesisField, params);
   ASSERT_TRUE(has_solution(plan.outcome));
   ASSERT_EQ(plan.paths_m.size(), 2u);
   EXPECT_LT(plan.max_intrusion_m, 1e-6);
@@ -366,8 +367,8 @@ std::vector<MilpAgent> ring(int n) {
 
 TEST(JointPlan, ModelGrowsWithThePairsOfAgents) {
   const MilpParams params = by_nodes();
-  const auto two = solve_joint(ring(2), {}, kField, params);
-  const auto four = solve_joint(ring(4), {}, kField, params);
+  const auto two = solve_joint(ring(2), {}, kThesisField, params);
+  const auto four = solve_joint(ring(4), {}, kThesisField, params);
   ASSERT_TRUE(has_solution(four.outcome));
   ASSERT_EQ(four.paths_m.size(), 4u);
   // One pair against six: every pair meets in the centre.

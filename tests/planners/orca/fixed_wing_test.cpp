@@ -13,18 +13,15 @@
 
 #include "core/angle.hpp"
 #include "core/rng.hpp"
+#include "planners/orca/orca_test_support.hpp"
 
 namespace uavca {
 namespace {
 
-constexpr double kSpeed = 5.0;
-const double kMaxTurn = deg_to_rad(22.0);  // the thesis's 22 deg/s over a 1 s step
+using orca_test::at_most;
+using orca_test::kSpeed;
 
-// The half-plane n . v <= offset.
-HalfPlane at_most(Vec2 n, double offset) {
-  const Vec2 unit = n / norm(n);
-  return {unit * offset, {-unit.y, unit.x}};
-}
+const double kMaxTurn = deg_to_rad(22.0);  // the thesis's 22 deg/s over a 1 s step
 
 double turn_of(double heading, const FlyableArc& arc) { return wrap_pi(heading - arc.heading_rad); }
 

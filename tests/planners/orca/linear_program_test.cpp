@@ -13,23 +13,14 @@
 #include "core/angle.hpp"
 #include "core/rng.hpp"
 #include "planners/orca/fixed_wing.hpp"
+#include "planners/orca/orca_test_support.hpp"
 
 namespace uavca {
 namespace {
 
-constexpr double kSpeed = 5.0;
-
-// The half-plane n . v <= offset, n a unit vector: its inward normal is -n.
-HalfPlane at_most(Vec2 n, double offset) {
-  const Vec2 unit = n / norm(n);
-  return {unit * offset, {-unit.y, unit.x}};
-}
-
-void expect_near(Vec2 a, Vec2 b, double tol = 1e-9) {
-  EXPECT_NEAR(a.x, b.x, tol) << "x";
-  EXPECT_NEAR(a.y, b.y, tol) << "y";
-}
-
+using orca_test::at_most;
+using orca_test::expect_near;
+using orca_test::kSpeed;
 TEST(HalfPlaneHelper, AtMostMeansWhatItSays) {
   const HalfPlane h = at_most({1.0, 0.0}, 2.0);  // v.x <= 2
   EXPECT_NEAR(h.violation_mps({3.0, 7.0}), 1.0, 1e-12);

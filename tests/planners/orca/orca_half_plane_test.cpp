@@ -9,18 +9,16 @@
 #include <cmath>
 
 #include "core/angle.hpp"
+#include "planners/orca/orca_test_support.hpp"
 
 namespace uavca {
 namespace {
 
+using orca_test::expect_near;
+
 constexpr double kTau_s = 20.0;
 constexpr double kStep_s = 1.0;
 constexpr double kR_m = 20.0;  // combined radius
-
-void expect_near(Vec2 a, Vec2 b, double tol = 1e-9) {
-  EXPECT_NEAR(a.x, b.x, tol) << "x";
-  EXPECT_NEAR(a.y, b.y, tol) << "y";
-}
 
 TEST(OrcaHalfPlane, HeadOnPairGoesToTheRightLegEachTakingHalf) {
   // Own eastbound at 5 m/s, the intruder 100 m east, westbound: the relative velocity (10, 0)

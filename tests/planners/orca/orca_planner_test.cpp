@@ -11,15 +11,16 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 
 PlanRequest east_bound(const std::vector<Track>& intruders) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = {{250.0, 250.0}, deg_to_rad(90.0)};
   r.own_velocity_mps = {5.0, 0.0};
   r.goal_m = {450.0, 250.0};

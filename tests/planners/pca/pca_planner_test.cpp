@@ -15,16 +15,17 @@
 #include "core/rng.hpp"
 #include "planners/pca/flyable_command.hpp"
 #include "planners/pca/miss_vector_resolution.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 constexpr double kEast = 0.5 * kPi;
 
 PlanRequest east_bound(const std::vector<Track>& intruders, Vec2 goal = {450.0, 250.0}) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = {{250.0, 250.0}, kEast};
   r.own_velocity_mps = {5.0, 0.0};
   r.goal_m = goal;

@@ -16,11 +16,12 @@
 #include "core/error.hpp"
 #include "planners/sipp/sipp_plan_path.hpp"
 #include "sim/simulator.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 
 SippState state(Vec2 p, int heading, int leg, double t) {
   SippState s;
@@ -90,7 +91,7 @@ TEST(ToPlanResult, FallbacksCarryTheirPartialPath) {
 
 PlanRequest request(Vec2 own, double heading_rad, Vec2 goal, std::span<const Track> intruders) {
   PlanRequest r;
-  r.field = &kField;
+  r.field = &kThesisField;
   r.own = {own, heading_rad};
   r.own_velocity_mps = heading_unit(heading_rad) * r.spec.speed_mps;
   r.goal_m = goal;
@@ -126,7 +127,7 @@ TEST(SippPlanner, FreeSpacePlanEndsAtTheGoal) {
   EXPECT_EQ(p.status, PlanStatus::kPlanned);
   ASSERT_FALSE(p.path_m.empty());
   EXPECT_EQ(p.path_m.back(), r.goal_m);
-  for (const Vec2& q : p.path_m) EXPECT_TRUE(kField.contains(q));
+  for (const Vec2& q : p.path_m) EXPECT_TRUE(kThesisField.contains(q));
 }
 
 TEST(SippPlanner, KeepsTheSeparationFromPredictions) {

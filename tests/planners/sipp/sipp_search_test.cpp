@@ -16,11 +16,12 @@
 
 #include "core/angle.hpp"
 #include "core/rng.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 constexpr double kEdgeMargin_m = 5.0;  // sipp_search.cpp keeps every pose this far inside
 // The search checks a move along the two chords start-mid-end; the flown arc bulges from them
 // by the sagitta of a quarter heading step on the turn circle (13 m * (1 - cos 5.6 deg) = 6 cm
@@ -69,7 +70,7 @@ struct Case {
 
   [[nodiscard]] SippQuery query() const {
     SippQuery q;
-    q.field = &kField;
+    q.field = &kThesisField;
     q.start = start;
     q.spec = spec;
     q.step_s = 1.0;
@@ -136,8 +137,8 @@ Audit audit_plan(const Case& c, const std::vector<SippState>& states,
     }
     EXPECT_GE(s.position_m.x, kEdgeMargin_m);
     EXPECT_GE(s.position_m.y, kEdgeMargin_m);
-    EXPECT_LE(s.position_m.x, kField.size_m - kEdgeMargin_m);
-    EXPECT_LE(s.position_m.y, kField.size_m - kEdgeMargin_m);
+    EXPECT_LE(s.position_m.x, kThesisField.size_m - kEdgeMargin_m);
+    EXPECT_LE(s.position_m.y, kThesisField.size_m - kEdgeMargin_m);
     const double turn = wrap_pi(KinematicLattice::heading_rad(m->to_heading) - pose.heading_rad);
     const int ticks = std::max(1, int(std::ceil(m->duration_s / 0.01)));
     const double dt = m->duration_s / ticks;
@@ -439,8 +440,9 @@ class Exhaustive {
     const Vec2 mid = s.position_m + m.mid_m;
     const Vec2 end = s.position_m + m.end_m;
     const auto inside = [&](Vec2 p) {
-      return p.x >= kEdgeMargin_m && p.y >= kEdgeMargin_m && p.x <= kField.size_m - kEdgeMargin_m &&
-             p.y <= kField.size_m - kEdgeMargin_m;
+      return p.x >= kEdgeMargin_m && p.y >= kEdgeMargin_m &&
+             p.x <= kThesisField.size_m - kEdgeMargin_m &&
+             p.y <= kThesisField.size_m - kEdgeMargin_m;
     };
     if (!inside(mid) || !inside(end)) return;
     const double t_mid = s.time_s + 0.5 * m.duration_s;
