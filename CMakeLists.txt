@@ -24,13 +24,19 @@ if(UAVCA_WERROR)
 endif()
 
 # AddressSanitizer and UndefinedBehaviorSanitizer, for CI's second pass of the suite (a Debug
-# build): any report aborts the test that made it, so a clean suite means zero reports.
+# build, scripts/sanitize.sh): any report aborts the test that made it, so a clean suite means
+# zero reports.
 option(UAVCA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(UAVCA_SANITIZE)
-  # -O1 keeps the Debug build's assertions and line numbers but runs the suite's studies about
-  # twice as fast as -O0 under the sanitizers.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O1)
+                      -fno-omit-frame-pointer)
+  # A report needs file and line, not variables: line tables only, which halve the debug
+  # information's share of the compile.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-gline-tables-only)
+  else()
+    add_compile_options(-g1)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # The sanitizers' instrumentation makes GCC's -Wmaybe-uninitialized report false positives
     # (GCC's manual says so; here: inside libstdc++'s std::regex at -O1), so it is off here
@@ -38,6 +44,19 @@ if(UAVCA_SANITIZE)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # The libraries and the command line run the suite's simulations and studies and are built at
+  # -O1 (src/, app/): about twice as fast as -O0 under the sanitizers. The test files, which
+  # only drive them, stay at the Debug build's -O0, which compiles in less than half the time.
+  set(UAVCA_SANITIZE_OPTIMISATION -O1)
+endif()
+
+# A unity build (-DCMAKE_UNITY_BUILD=ON; the sanitizer pass uses one) compiles each target's
+# sources as a few large files, so the heavy headers (the JSON library, CLI11, GoogleTest) are
+# read and their templates instantiated once a batch, not once a file. GCC then takes each
+# included .cpp for a header and warns of every class there with a member of an
+# anonymous-namespace type, which in a real header would be an ODR hazard but here is not.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-subobject-linkage)
 endif()
 
 # valgrind's memcheck (scripts/memcheck.sh): every test binary runs under it, and so does every
@@ -53,8 +72,9 @@ if(UAVCA_FUZZ)
     message(FATAL_ERROR "UAVCA_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
                         "configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
+  # Line tables only: a finding's stack needs file and line, not variables.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,6 +1,7 @@
 add_executable(uavca main.cpp run_options.cpp cmd_generate.cpp cmd_simulate.cpp cmd_detect.cpp
                cmd_catalogue.cpp cmd_study.cpp study_ranks.cpp cmd_replay.cpp external_script.cpp
                cmd_mdp_solve.cpp cmd_export.cpp cmd_link.cpp cmd_check.cpp)
+target_compile_options(uavca PRIVATE ${UAVCA_SANITIZE_OPTIMISATION})
 # `uavca report` and `uavca plot-run` run the figure scripts of the source tree (or
 # $UAVCA_REPORT_SCRIPT, $UAVCA_PLOT_RUN_SCRIPT).
 target_compile_definitions(uavca PRIVATE

@@ -7,11 +7,7 @@
 #   UAVCA_MEMCHECK_TESTS   a ctest -R pattern, to run only those tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if ! command -v valgrind >/dev/null; then
-  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq valgrind >/dev/null
-fi
+command -v valgrind >/dev/null || bash scripts/install_packages.sh memcheck valgrind
 cmake -S . -B build-memcheck -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUAVCA_MEMCHECK=ON \
   -DUAVCA_BUILD_BENCHMARKS=OFF ${UAVCA_CMAKE_ARGS:-} >/dev/null
 cmake --build build-memcheck --parallel "$(nproc)"

@@ -16,16 +16,7 @@ packages=(
   python3-matplotlib               # the studies' figures (run by /usr/bin/python3)
   libopenmpi-dev openmpi-bin       # mpirun -np K uavca study
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "setup: installing ${missing[*]}"
-  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
-fi
+bash scripts/install_packages.sh setup "${packages[@]}"
 
 build_type=${UAVCA_BUILD_TYPE:-Release}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DUAVCA_WITH_MPI=ON \

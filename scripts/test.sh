@@ -9,9 +9,7 @@ command -v chromium >/dev/null || browser_packages+=(chromium)
 command -v node >/dev/null || browser_packages+=(nodejs)
 command -v npm >/dev/null || browser_packages+=(npm)
 if ((${#browser_packages[@]})); then
-  if [[ $(id -u) -ne 0 ]]; then sudo=sudo; else sudo=; fi
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${browser_packages[@]}" >/dev/null
+  bash scripts/install_packages.sh test "${browser_packages[@]}"
 fi
 if [[ ! -d tests/browser/node_modules/playwright-core ]]; then
   npm ci --prefix tests/browser --no-audit --no-fund >/dev/null

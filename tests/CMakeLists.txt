@@ -92,7 +92,9 @@ endif()
 # exit status 2 on bad input (Debian's python with python3-matplotlib).
 add_test(NAME report_selftest COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/report/testdata/selftest.py)
 math(EXPR report_selftest_timeout "300 * ${uavca_slowdown}")
-set_tests_properties(report_selftest PROPERTIES TIMEOUT ${report_selftest_timeout})
+# COST: the longest tests start first, so that on a clean build folder (no timings yet) none
+# of them is left running alone at the end.
+set_tests_properties(report_selftest PROPERTIES TIMEOUT ${report_selftest_timeout} COST 60)
 
 # The replay viewer in a real browser (headless Chromium through playwright-core); the
 # screenshots stay in the build folder as artifacts.
@@ -100,12 +102,13 @@ add_test(NAME browser_replay
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_replay.sh $<TARGET_FILE:uavca>
                  ${CMAKE_BINARY_DIR}/artifacts/browser)
 math(EXPR browser_replay_timeout "180 * ${uavca_slowdown}")
-set_tests_properties(browser_replay PROPERTIES TIMEOUT ${browser_replay_timeout})
+set_tests_properties(browser_replay PROPERTIES TIMEOUT ${browser_replay_timeout} COST 20)
 add_test(NAME browser_replay_large
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/browser_replay.sh $<TARGET_FILE:uavca>
                  ${CMAKE_BINARY_DIR}/artifacts/browser large)
 math(EXPR browser_replay_large_timeout "600 * ${uavca_slowdown}")
-set_tests_properties(browser_replay_large PROPERTIES TIMEOUT ${browser_replay_large_timeout})
+set_tests_properties(browser_replay_large PROPERTIES TIMEOUT ${browser_replay_large_timeout}
+                     COST 15)
 
 uavca_test(uavca_link_test
   SOURCES link/frame_test.cpp link/messages_test.cpp link/mission_protocol_test.cpp
