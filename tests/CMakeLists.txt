@@ -47,7 +47,7 @@ uavca_test(uavca_detect_test
   DEPS uavca::detect)
 
 uavca_test(uavca_planners_test
-  SOURCES planners/heuristics_test.cpp planners/astar_planner_test.cpp
+  SOURCES planners/heuristics_test.cpp planners/danger_grid_test.cpp planners/astar_planner_test.cpp
           planners/registry_test.cpp planners/adaptive_planner_test.cpp
   DEPS uavca::planners)
 

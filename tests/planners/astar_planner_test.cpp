@@ -6,10 +6,13 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 #include <vector>
 
 #include "core/angle.hpp"
+#include "core/rng.hpp"
+#include "planners/astar/danger_grid.hpp"
 #include "support/thesis_field.hpp"
 #include "world/field.hpp"
 
@@ -238,6 +241,79 @@ TEST_P(AstarBothHeuristics, SameRequestSamePlan) {
   EXPECT_EQ(pa.path_m, pb.path_m);
   EXPECT_EQ(pa.path_m, pa2.path_m);
   EXPECT_EQ(pa.nodes_expanded, pb.nodes_expanded);
+}
+
+// The least distance between a plan flown at constant speed from the UAV's position through
+// its points and an intruder flying straight on as predicted, from samples every 2 cm of the
+// path (no closest-approach algebra): the oracle of the swept rule.
+double least_distance_along(const PlanRequest& r, const PlanResult& plan, const Track& t) {
+  double least = std::numeric_limits<double>::infinity();
+  Vec2 from = r.own.position;
+  double t0 = 0.0;
+  for (const Vec2 to : plan.path_m) {
+    const double length = distance(from, to);
+    const int samples = std::max(2, int(std::ceil(length / 0.02)) + 1);
+    for (int k = 0; k < samples; ++k) {
+      const double f = double(k) / (samples - 1);
+      const double time = t0 + f * length / r.spec.speed_mps;
+      least =
+          std::min(least, distance(from + (to - from) * f, t.position_m + t.velocity_mps * time));
+    }
+    t0 += length / r.spec.speed_mps;
+    from = to;
+  }
+  return least;
+}
+
+// Random encounters with up to 15 intruders flying straight at 5 m/s, each starting beyond the
+// clearance: every plan of the swept rule, flown as timed, keeps the clearance from every
+// prediction; the thesis's cell rule, on the same draws, does not.
+TEST_P(AstarBothHeuristics, SweptPlansKeepTheClearanceFromEveryPrediction) {
+  AstarParams swept = ample_budget();
+  swept.danger_model = int(DangerModel::kSwept);
+  swept.node_budget = 20000;
+  AstarParams cell = swept;
+  cell.danger_model = int(DangerModel::kCell);
+  AstarPlanner swept_planner(GetParam(), swept), cell_planner(GetParam(), cell);
+  Rng rng(7);
+  int planned = 0;
+  int cell_passes_closer = 0;
+  constexpr int kEncounters = 60;
+  for (int e = 0; e < kEncounters; ++e) {
+    Encounter s;
+    s.own_m = {rng.uniform(150, 350), rng.uniform(150, 350)};
+    s.heading_rad = rng.uniform(0, 2 * kPi);
+    s.goal_m = s.own_m + heading_unit(s.heading_rad + rng.uniform(-0.5, 0.5)) * 120.0;
+    const int intruders = 1 + int(rng.uniform(0, 15));
+    while (int(s.intruders.size()) < intruders) {
+      // Heading for a point near the UAV's straight path, at about the time the UAV gets there.
+      const double along_m = rng.uniform(10, 110);
+      const Vec2 meet = s.own_m + heading_unit(s.heading_rad) * along_m +
+                        Vec2{rng.uniform(-10, 10), rng.uniform(-10, 10)};
+      const Vec2 v = heading_unit(rng.uniform(0, 2 * kPi)) * 5.0;
+      const Track t{meet - v * (along_m / 5.0 + rng.uniform(-3, 3)), v};
+      if (distance(t.position_m, s.own_m) > swept.danger_clearance_m + 1.0)
+        s.intruders.push_back(t);
+    }
+    const PlanRequest r = request_of(s);
+    const PlanResult plan = swept_planner.plan(r);
+    if (plan.status == PlanStatus::kPlanned) ++planned;
+    for (const Track& t : s.intruders) {
+      EXPECT_GE(least_distance_along(r, plan, t), swept.danger_clearance_m - 1e-3)
+          << "encounter " << e << ", status " << to_string(plan.status);
+    }
+    const PlanResult thesis = cell_planner.plan(r);
+    if (thesis.status != PlanStatus::kPlanned) continue;
+    for (const Track& t : s.intruders) {
+      if (least_distance_along(r, thesis, t) < swept.danger_clearance_m - 1e-3) {
+        ++cell_passes_closer;
+        break;
+      }
+    }
+  }
+  EXPECT_GE(planned, kEncounters * 9 / 10);
+  // The draw is hard enough that the thesis's rule lets plans through that pass closer.
+  EXPECT_GT(cell_passes_closer, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Heuristics, AstarBothHeuristics,

@@ -59,14 +59,16 @@ TEST(Registry, ParametersOfEachPlanner) {
   const PlannerEntry& cons = *find_planner("astar-conservative");
   const std::set<std::string> cons_names = param_names(cons);
   for (const char* n : {"alpha", "beta", "lambda_cells", "approach_gain", "retreat_gain",
-                        "behind_gain", "right_of_way_gain", "danger_radius_cells", "node_budget"}) {
+                        "behind_gain", "right_of_way_gain", "danger_model", "danger_radius_cells",
+                        "danger_clearance_m", "node_budget"}) {
     EXPECT_TRUE(cons_names.count(n)) << n;
   }
   EXPECT_FALSE(cons.accepts("aggressive_k"));
 
   const PlannerEntry& aggr = *find_planner("astar-aggressive");
   const std::set<std::string> aggr_names = param_names(aggr);
-  for (const char* n : {"aggressive_k", "danger_radius_cells", "node_budget"}) {
+  for (const char* n : {"aggressive_k", "danger_model", "danger_radius_cells", "danger_clearance_m",
+                        "node_budget"}) {
     EXPECT_TRUE(aggr_names.count(n)) << n;
   }
   for (const char* n : {"alpha", "beta", "lambda_cells", "approach_gain"}) {
@@ -119,6 +121,10 @@ TEST(Registry, ConfigureRejectsUnknownKeysAndBadValues) {
   EXPECT_TRUE(rejects(cons, "node_budget", "0"));
   EXPECT_TRUE(rejects(cons, "node_budget", "1.5"));
   EXPECT_TRUE(rejects(cons, "danger_radius_cells", "-1"));
+  EXPECT_TRUE(rejects(cons, "danger_model", "sweep"));
+  EXPECT_TRUE(rejects(aggr, "danger_clearance_m", "-1"));
+  EXPECT_FALSE(rejects(aggr, "danger_model", "swept"));
+  EXPECT_FALSE(rejects(cons, "danger_model", "cell"));
   EXPECT_TRUE(rejects(aggr, "alpha", "5"));
   EXPECT_TRUE(rejects(aggr, "aggressive_k", "-0.5"));
   EXPECT_TRUE(rejects(none, "alpha", "5"));

@@ -37,9 +37,16 @@ struct AstarParams {
   // reaching the goal. 12 cells = 60 m, twice the conflict distance: "only the minimum
   // requirement of safety" (thesis 3.3.3).
   double aggressive_reach_cells = 12.0;
-  // Dangerous grids: cells within this Chebyshev distance of an intruder's predicted cell are
+  // Which dangerous grids (planners/astar/danger_grid.hpp): 0 = `cell`, the thesis's (the
+  // predicted cell at the arrival step, and swaps); 1 = `swept`, every moment of every move.
+  int danger_model = 0;
+  // The cell rule: cells within this Chebyshev distance of an intruder's predicted cell are
   // blocked (0 = the intruder's own cell, as the thesis).
   int danger_radius_cells = 0;
+  // The swept rule: no planned move comes closer than this to an intruder's predicted position.
+  // 8 m is the crash distance (4.11 m, three wingspans) plus half a 5 m cell's diagonal
+  // (3.54 m): a path through cell centres stands for a UAV anywhere in its cells.
+  double danger_clearance_m = 8.0;
   // Cells this close to the field's edge are left out of the search (but for the goal's): a
   // path along the edge cannot be flown without leaving the field (turn radius 13 m).
   int edge_margin_cells = 3;

@@ -39,8 +39,12 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
           .real("aggressive_tie_break", &AstarParams::aggressive_tie_break, "", 0, 1e6,
                 "added per intruder ahead on the right: breaks mirror-image ties");
     }
-    p.integer("danger_radius_cells", &AstarParams::danger_radius_cells, "cells", 0, 100,
-              "cells this close to an intruder's predicted cell are blocked")
+    p.choice("danger_model", &AstarParams::danger_model, {"cell", "swept"},
+             "dangerous grids: the thesis's cell at the arrival step, or every moment of a move")
+        .integer("danger_radius_cells", &AstarParams::danger_radius_cells, "cells", 0, 100,
+                 "cell rule: cells this close to an intruder's predicted cell are blocked")
+        .real("danger_clearance_m", &AstarParams::danger_clearance_m, "m", 0, 1e4,
+              "swept rule: no move comes closer than this to an intruder's predicted position")
         .integer("edge_margin_cells", &AstarParams::edge_margin_cells, "cells", 0, 1000,
                  "cells this close to the field's edge are not searched (but the goal)")
         .integer("node_budget", &AstarParams::node_budget, "nodes", 1, 100000000,
@@ -63,17 +67,21 @@ struct SpaceTimeState {
   int heading = 0;
   double elapsed_s = 0.0;
   int step = 0;  // elapsed_s rounded to the time step (SPEC 4), kept to save recomputing it
+  // Where the UAV is at the node, for the swept rule: the cell's centre, but at the start (the
+  // UAV's own position) and at the goal (the waypoint itself).
+  Vec2 position_m;
 };
 
 class SpaceTimeGrid {
  public:
   using State = SpaceTimeState;
 
-  SpaceTimeGrid(const Field& field, const DangerGrid& danger, Cell goal, double step_s,
+  SpaceTimeGrid(const Field& field, const DangerGrid& danger, Vec2 goal_m, double step_s,
                 double speed_mps, HeuristicKind kind, const AstarParams& params)
       : field_(field),
         danger_(danger),
-        goal_(goal),
+        goal_(field.cell_of(goal_m)),
+        goal_m_(goal_m),
         step_s_(step_s),
         speed_mps_(speed_mps),
         kind_(kind),
@@ -121,8 +129,17 @@ class SpaceTimeGrid {
       const Cell next{s.cell.ix + off.ix, s.cell.iy + off.iy};
       if (!searchable(s.cell, next)) continue;
       const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
+      if (swept_) {
+        // The move as flown: from where the UAV is to the next cell's centre (or the waypoint),
+        // taking as long as that distance does.
+        const Vec2 to_m = next == goal_ ? goal_m_ : field_.center_of(next);
+        const double elapsed = s.elapsed_s + distance(s.position_m, to_m) / speed_mps_;
+        if (danger_.sweep_blocked(s.position_m, s.elapsed_s, to_m, elapsed)) continue;
+        visit(State{next, heading, elapsed, step_of(elapsed), to_m}, length_cells);
+        continue;
+      }
       const double elapsed = s.elapsed_s + length_cells * field_.cell_m / speed_mps_;
-      const State n{next, heading, elapsed, step_of(elapsed)};
+      const State n{next, heading, elapsed, step_of(elapsed), {}};
       if (danger_.move_blocked(s.cell, from_step, next, n.step)) continue;
       visit(n, length_cells);
     }
@@ -132,6 +149,8 @@ class SpaceTimeGrid {
   const Field& field_;
   const DangerGrid& danger_;
   Cell goal_;
+  Vec2 goal_m_;
+  bool swept_ = danger_.rule().model == DangerModel::kSwept;
   double step_s_;
   double speed_mps_;
   HeuristicKind kind_;
@@ -155,12 +174,14 @@ AstarPlanner::AstarPlanner(HeuristicKind kind, const AstarParams& params)
 
 PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
-  const DangerGrid danger(field, request.intruders, request.step_s, params_.danger_radius_cells);
-  const Cell goal = field.cell_of(request.goal_m);
-  const SpaceTimeGrid space(field, danger, goal, request.step_s, request.spec.speed_mps, kind_,
-                            params_);
+  const DangerRule rule{DangerModel(params_.danger_model), params_.danger_radius_cells,
+                        params_.danger_clearance_m};
+  const DangerGrid danger(field, request.intruders, request.step_s, rule);
+  const SpaceTimeGrid space(field, danger, request.goal_m, request.step_s, request.spec.speed_mps,
+                            kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
-                             nearest_heading_index(request.own.heading_rad), 0.0, 0};
+                             nearest_heading_index(request.own.heading_rad), 0.0, 0,
+                             request.own.position};
   const auto search = best_first_search(space, start, std::size_t(params_.node_budget),
                                         thread_scratch<AstarScratch>().search);
 

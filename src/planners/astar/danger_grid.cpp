@@ -7,11 +7,8 @@
 namespace uavca {
 
 DangerGrid::DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
-                       int radius_cells)
-    : field_(field),
-      intruders_(intruders.begin(), intruders.end()),
-      step_s_(step_s),
-      radius_cells_(radius_cells) {}
+                       const DangerRule& rule)
+    : field_(field), intruders_(intruders.begin(), intruders.end()), step_s_(step_s), rule_(rule) {}
 
 Vec2 DangerGrid::position_at(std::size_t i, int step) const {
   return intruders_[i].position_m + intruders_[i].velocity_mps * (step * step_s_);
@@ -32,9 +29,26 @@ void DangerGrid::extend_to(std::size_t k) const {
 
 std::vector<Cell> DangerGrid::blocked_cells(int step) const {
   std::vector<Cell> cells;
+  if (rule_.model == DangerModel::kSwept) {
+    const int reach = int(std::ceil(rule_.clearance_m / field_.cell_m));
+    for (std::size_t i = 0; i < intruders_.size(); ++i) {
+      const Vec2 p = position_at(i, step);
+      const Cell at = field_.cell_of(p);
+      for (int dx = -reach; dx <= reach; ++dx) {
+        for (int dy = -reach; dy <= reach; ++dy) {
+          const Cell c{at.ix + dx, at.iy + dy};
+          if (field_.in_grid(c) && distance(field_.center_of(c), p) < rule_.clearance_m) {
+            cells.push_back(c);
+          }
+        }
+      }
+    }
+    return cells;
+  }
+  const int radius = rule_.radius_cells;
   for (const auto& at : this->at(step)) {
-    for (int dx = -radius_cells_; dx <= radius_cells_; ++dx) {
-      for (int dy = -radius_cells_; dy <= radius_cells_; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      for (int dy = -radius; dy <= radius; ++dy) {
         const Cell c{at.cell.ix + dx, at.cell.iy + dy};
         if (field_.in_grid(c)) cells.push_back(c);
       }
@@ -49,9 +63,27 @@ bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) co
   const auto after = at(step_to);
   for (std::size_t i = 0; i < intruders_.size(); ++i) {
     const Cell c = after[i].cell;
-    if (std::abs(c.ix - to.ix) <= radius_cells_ && std::abs(c.iy - to.iy) <= radius_cells_)
+    if (std::abs(c.ix - to.ix) <= rule_.radius_cells &&
+        std::abs(c.iy - to.iy) <= rule_.radius_cells)
       return true;
     if (c == from && before[i].cell == to) return true;
+  }
+  return false;
+}
+
+bool DangerGrid::sweep_blocked(Vec2 from_m, double from_s, Vec2 to_m, double to_s) const {
+  const double duration_s = to_s - from_s;
+  const Vec2 own_velocity = duration_s > 0.0 ? (to_m - from_m) / duration_s : Vec2{};
+  const double clearance2 = rule_.clearance_m * rule_.clearance_m;
+  for (const Track& t : intruders_) {
+    // In the intruder's frame the UAV moves in a straight line over the move: from r0 with the
+    // relative velocity w, for duration_s. Its nearest point is the closest approach, clamped
+    // to the move's interval.
+    const Vec2 r0 = from_m - (t.position_m + t.velocity_mps * from_s);
+    const Vec2 w = own_velocity - t.velocity_mps;
+    const double w2 = norm2(w);
+    const double s = w2 > 0.0 ? std::clamp(-dot(r0, w) / w2, 0.0, duration_s) : 0.0;
+    if (norm2(r0 + w * s) < clearance2) return true;
   }
   return false;
 }
