@@ -50,15 +50,6 @@ if(UAVCA_SANITIZE)
   set(UAVCA_SANITIZE_OPTIMISATION -O1)
 endif()
 
-# A unity build (-DCMAKE_UNITY_BUILD=ON; the sanitizer pass uses one) compiles each target's
-# sources as a few large files, so the heavy headers (the JSON library, CLI11, GoogleTest) are
-# read and their templates instantiated once a batch, not once a file. GCC then takes each
-# included .cpp for a header and warns of every class there with a member of an
-# anonymous-namespace type, which in a real header would be an ODR hazard but here is not.
-if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(-Wno-subobject-linkage)
-endif()
-
 # valgrind's memcheck (scripts/memcheck.sh): every test binary runs under it, and so does every
 # `uavca` an end-to-end test starts; an error, or a leak, fails the test (tests/CMakeLists.txt).
 option(UAVCA_MEMCHECK "Run every GoogleTest suite under valgrind's memcheck" OFF)

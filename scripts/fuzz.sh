@@ -40,7 +40,8 @@ bash scripts/install_packages.sh fuzz clang libclang-rt-14-dev
 
 build=${UAVCA_FUZZ_BUILD_DIR:-build-fuzz}
 # RelWithDebInfo: optimised, so the fuzzers run fast, with the line numbers a report needs.
-# A unity build (see CMakeLists.txt): the same code, in a little over half the compile time.
+# A unity build (each target compiled as a few large files, README "CI, sanitizers and
+# fuzzing"): the same code, in a little over half the compile time.
 cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DUAVCA_FUZZ=ON -DCMAKE_UNITY_BUILD=ON -DUAVCA_BUILD_TESTS=OFF -DUAVCA_BUILD_BENCHMARKS=OFF \
   >/dev/null

@@ -13,6 +13,7 @@
 #include "core/angle.hpp"
 #include "core/rng.hpp"
 #include "planners/astar/danger_grid.hpp"
+#include "support/sampled_distance.hpp"
 #include "support/thesis_field.hpp"
 #include "world/field.hpp"
 
@@ -252,14 +253,10 @@ double least_distance_along(const PlanRequest& r, const PlanResult& plan, const 
   double t0 = 0.0;
   for (const Vec2 to : plan.path_m) {
     const double length = distance(from, to);
+    const double t1 = t0 + length / r.spec.speed_mps;
     const int samples = std::max(2, int(std::ceil(length / 0.02)) + 1);
-    for (int k = 0; k < samples; ++k) {
-      const double f = double(k) / (samples - 1);
-      const double time = t0 + f * length / r.spec.speed_mps;
-      least =
-          std::min(least, distance(from + (to - from) * f, t.position_m + t.velocity_mps * time));
-    }
-    t0 += length / r.spec.speed_mps;
+    least = std::min(least, testing_support::sampled_least_distance(from, t0, to, t1, t, samples));
+    t0 = t1;
     from = to;
   }
   return least;

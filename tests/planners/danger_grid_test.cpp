@@ -10,32 +10,19 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "support/sampled_distance.hpp"
 #include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
 using testing_support::kThesisField;
+using testing_support::sampled_least_distance;
 
 constexpr double kClearance_m = 8.0;
 
 DangerGrid swept_grid(const std::vector<Track>& intruders) {
   return DangerGrid(kThesisField, intruders, 1.0, {DangerModel::kSwept, 0, kClearance_m});
-}
-
-// The least distance between a UAV moving straight from `from` to `to` over [t0, t1] and an
-// intruder, from `samples` evenly spaced moments (both ends included).
-double sampled_least_distance(Vec2 from, double t0, Vec2 to, double t1, const Track& t,
-                              int samples) {
-  double least = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < samples; ++k) {
-    const double f = double(k) / (samples - 1);
-    const double time = t0 + f * (t1 - t0);
-    const Vec2 own = from + (to - from) * f;
-    const Vec2 intruder = t.position_m + t.velocity_mps * time;
-    least = std::min(least, distance(own, intruder));
-  }
-  return least;
 }
 
 TEST(SweptDangerRule, AgreesWithDenseSamplingOverRandomMoves) {

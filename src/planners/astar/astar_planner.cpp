@@ -129,7 +129,7 @@ class SpaceTimeGrid {
       const Cell next{s.cell.ix + off.ix, s.cell.iy + off.iy};
       if (!searchable(s.cell, next)) continue;
       const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
-      if (swept_) {
+      if (danger_.rule().model == DangerModel::kSwept) {
         // The move as flown: from where the UAV is to the next cell's centre (or the waypoint),
         // taking as long as that distance does.
         const Vec2 to_m = next == goal_ ? goal_m_ : field_.center_of(next);
@@ -150,7 +150,6 @@ class SpaceTimeGrid {
   const DangerGrid& danger_;
   Cell goal_;
   Vec2 goal_m_;
-  bool swept_ = danger_.rule().model == DangerModel::kSwept;
   double step_s_;
   double speed_mps_;
   HeuristicKind kind_;

@@ -73,17 +73,15 @@ bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) co
 
 bool DangerGrid::sweep_blocked(Vec2 from_m, double from_s, Vec2 to_m, double to_s) const {
   const double duration_s = to_s - from_s;
-  const Vec2 own_velocity = duration_s > 0.0 ? (to_m - from_m) / duration_s : Vec2{};
-  const double clearance2 = rule_.clearance_m * rule_.clearance_m;
+  const Track own{from_m, duration_s > 0.0 ? (to_m - from_m) / duration_s : Vec2{}};
   for (const Track& t : intruders_) {
-    // In the intruder's frame the UAV moves in a straight line over the move: from r0 with the
-    // relative velocity w, for duration_s. Its nearest point is the closest approach, clamped
-    // to the move's interval.
-    const Vec2 r0 = from_m - (t.position_m + t.velocity_mps * from_s);
-    const Vec2 w = own_velocity - t.velocity_mps;
-    const double w2 = norm2(w);
-    const double s = w2 > 0.0 ? std::clamp(-dot(r0, w) / w2, 0.0, duration_s) : 0.0;
-    if (norm2(r0 + w * s) < clearance2) return true;
+    // Both fly straight over the move: their nearest moment is the closest approach from the
+    // move's start, clamped to the move's interval.
+    const Track intruder{t.position_m + t.velocity_mps * from_s, t.velocity_mps};
+    const double s = std::clamp(closest_approach(own, intruder).tau_s, 0.0, duration_s);
+    const Vec2 apart =
+        intruder.position_m + intruder.velocity_mps * s - (own.position_m + own.velocity_mps * s);
+    if (norm(apart) < rule_.clearance_m) return true;
   }
   return false;
 }

@@ -23,7 +23,7 @@ enum class DangerModel { kCell, kSwept };
 struct DangerRule {
   DangerModel model = DangerModel::kCell;
   int radius_cells = 0;      // the cell rule: blocked within this Chebyshev distance of the cell
-  double clearance_m = 8.0;  // the swept rule: blocked closer than this to a prediction
+  double clearance_m = 0.0;  // the swept rule: blocked closer than this to a prediction
 };
 
 // An intruder as the search sees it at one time step.
