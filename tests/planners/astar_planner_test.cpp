@@ -313,6 +313,28 @@ TEST_P(AstarBothHeuristics, SweptPlansKeepTheClearanceFromEveryPrediction) {
   EXPECT_GT(cell_passes_closer, 0);
 }
 
+// The UAV is near its cell's south-west corner; an intruder 8.8 m south of it flies north. The
+// move east to the next cell's centre, flown from where the UAV is, passes 7.5 m from it; from
+// the cell's centre it would pass 8.6 m: the first move must be judged from the UAV's position.
+TEST_P(AstarBothHeuristics, TheSweptRuleJudgesTheFirstMoveFromWhereTheUavIs) {
+  AstarParams swept = ample_budget();
+  swept.danger_model = int(DangerModel::kSwept);
+  AstarPlanner planner(GetParam(), swept);
+  const Encounter s{{100.3, 250.3}, 0.5 * kPi, {200.0, 250.3}, {{{99.5, 241.5}, {0.0, 5.0}}}};
+  const Vec2 east = kThesisField.center_of({21, 50});
+  const double east_s = distance(s.own_m, east) / 5.0;
+  ASSERT_LT(
+      testing_support::sampled_least_distance(s.own_m, 0.0, east, east_s, s.intruders[0], 2001),
+      swept.danger_clearance_m);
+  ASSERT_GT(testing_support::sampled_least_distance(kThesisField.center_of({20, 50}), 0.0, east,
+                                                    east_s, s.intruders[0], 2001),
+            swept.danger_clearance_m);
+  const PlanRequest r = request_of(s);
+  const PlanResult plan = planner.plan(r);
+  EXPECT_GE(least_distance_along(r, plan, s.intruders[0]), swept.danger_clearance_m - 1e-3)
+      << to_string(plan.status);
+}
+
 INSTANTIATE_TEST_SUITE_P(Heuristics, AstarBothHeuristics,
                          testing::Values(HeuristicKind::kConservative, HeuristicKind::kAggressive),
                          [](const testing::TestParamInfo<HeuristicKind>& info) {
