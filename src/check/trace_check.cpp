@@ -7,6 +7,8 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <tuple>
+#include <utility>
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
@@ -58,6 +60,10 @@ struct UavTrack {
   std::vector<Vec2> p_m;
   std::vector<double> heading_deg;
   std::vector<Phase> phase;
+  // As the trace's metrics record them: each waypoint counted as reached (time, miss distance),
+  // and every time its planner was asked (tick, status).
+  std::vector<std::pair<double, double>> passes;
+  std::vector<std::pair<long, std::string>> calls;
 
   [[nodiscard]] std::size_t last() const { return t_s.size() - 1; }
   [[nodiscard]] Phase end() const { return phase.back(); }
@@ -77,6 +83,8 @@ struct Settings {
   double alert_range_m = 175.0;
   double hold_s = 35.0;
   double acceptance_radius_m = 10.0;
+  // A trace from before the bound was a parameter had none.
+  double pass_bound_turn_radii = std::numeric_limits<double>::infinity();
   double max_time_s = 600.0;
 };
 
@@ -166,6 +174,8 @@ class Checker {
     fly_ticks();
     decision_steps();
     compare_crashes();
+    waypoints();
+    planner_calls();
     compare_uavs_and_totals();
     for (const auto& [kind, n] : dropped_) {
       if (n > 0) add(kind + " (more)", "", std::to_string(n) + " more not listed", "");
@@ -216,6 +226,8 @@ class Checker {
       s_.acceptance_radius_m =
           param_number(params, "acceptance_radius_m", s_.acceptance_radius_m, where_);
       s_.max_time_s = param_number(params, "max_time_s", s_.max_time_s, where_);
+      s_.pass_bound_turn_radii =
+          param_number(params, "pass_bound_turn_radii", s_.pass_bound_turn_radii, where_);
       if (!(s_.step_s > 0.0)) throw InputError(where_ + ": params.step_s must be positive");
       s_.step_kinematics = param_text(params, "kinematics", "arc") == "step";
       s_.radius_only_reach = param_text(params, "radius_only_reach", "false") == "true";
@@ -274,6 +286,35 @@ class Checker {
         uavs_.push_back(std::move(track));
       }
       if (index_of_.size() != uavs_.size()) throw InputError(where_ + ": duplicate UAV ids");
+      if (metrics_.contains("uavs") && metrics_.at("uavs").size() == uavs_.size()) {
+        for (std::size_t i = 0; i < uavs_.size(); ++i) {
+          const json& r = metrics_.at("uavs").at(i);
+          if (!r.contains("waypoint_passes")) continue;
+          passes_recorded_ = true;
+          for (const auto& w : r.at("waypoint_passes")) {
+            uavs_[i].passes.emplace_back(w.at("time_s").get<double>(),
+                                         w.at("miss_m").get<double>());
+          }
+        }
+      }
+      if (trace.contains("planner_calls")) {
+        calls_recorded_ = true;
+        for (const auto& c : trace.at("planner_calls")) {
+          const std::string id = c.at(1).get<std::string>();
+          if (!index_of_.contains(id))
+            throw InputError(where_ + ": a planner call names an unknown UAV");
+          uavs_[index_of_.at(id)].calls.emplace_back(tick_of(c.at(0).get<double>()),
+                                                     c.at(2).get<std::string>());
+        }
+      }
+      if (trace.contains("plans")) {
+        for (const auto& p : trace.at("plans")) {
+          const std::string id = p.at("uav").get<std::string>();
+          if (!index_of_.contains(id)) throw InputError(where_ + ": a plan names an unknown UAV");
+          plans_.push_back({tick_of(p.at("t").get<double>()), index_of_.at(id),
+                            p.at("status").get<std::string>()});
+        }
+      }
       if (trace.contains("conflicts")) {
         for (const auto& c : trace.at("conflicts")) {
           recorded_conflicts_[tick_of(c.at(0).get<double>())] += c.at(1).get<std::int64_t>();
@@ -660,6 +701,142 @@ class Checker {
     }
   }
 
+  // ---- Waypoints --------------------------------------------------------------------------------
+  // SPEC 1 as the trace's params set it: waypoint n counts at sample j within the acceptance
+  // radius, or (unless radius_only_reach) once past the line through it across its leg within
+  // pass_bound_turn_radii turn radii of it. "Sure" and "possible" bracket what the samples'
+  // rounding allows.
+  [[nodiscard]] bool reach_test(const UavTrack& u, std::size_t n, std::size_t j,
+                                double slack) const {
+    const Vec2 w = u.waypoints[n];
+    const double d = distance(u.p_m[j], w);
+    if (d <= s_.acceptance_radius_m + slack) return true;
+    if (s_.radius_only_reach) return false;
+    const double turn_radius_m = u.speed_mps / deg_to_rad(u.max_turn_rate_dps);
+    if (d > s_.pass_bound_turn_radii * turn_radius_m + slack) return false;
+    const Vec2 leg = w - (n == 0 ? u.start : u.waypoints[n - 1]);
+    return norm2(leg) == 0.0 || dot(u.p_m[j] - w, leg) >= -slack * norm(leg);
+  }
+  [[nodiscard]] bool reach_sure(const UavTrack& u, std::size_t n, std::size_t j) const {
+    return reach_test(u, n, j, -kPointSlack_m);
+  }
+  [[nodiscard]] bool reach_possible(const UavTrack& u, std::size_t n, std::size_t j) const {
+    return reach_test(u, n, j, kPointSlack_m);
+  }
+
+  // Replays the waypoint rule over each UAV's samples: every recorded pass is one the rule
+  // allows at that sample, at the miss distance recorded and at most one a tick, and no sample
+  // at which the rule surely counts the next waypoint goes by without it.
+  void waypoints() {
+    if (!passes_recorded_) return;
+    for (std::size_t i = 0; i < uavs_.size(); ++i) {
+      const UavTrack& u = uavs_[i];
+      const std::string p = "uavs[" + u.id + "].waypoint_passes";
+      std::size_t n = 0;  // the next waypoint
+      std::size_t recorded = 0;
+      for (std::size_t j = 1; j <= u.last(); ++j) {
+        if (!flies(u, j - 1)) break;
+        // Under the crash rules that judge a tick before its waypoints, a UAV that crashes on
+        // it reaches none there.
+        const bool crashed_here = u.phase[j] == Phase::kCrashed && s_.rule != Rule::kSampled;
+        const bool listed =
+            recorded < u.passes.size() && tick_of(u.passes[recorded].first) == long(j);
+        if (n >= u.waypoints.size()) {
+          if (listed)
+            add(p, "a pass at t=" + text(u.passes[recorded].first) + " s",
+                "none (every waypoint already reached)", "exact", "waypoint");
+          break;
+        }
+        if (listed) {
+          const double miss = distance(u.p_m[j], u.waypoints[n]);
+          if (crashed_here || !reach_possible(u, n, j)) {
+            add(p + "[" + std::to_string(n) + "] at t=" + text(u.t_s[j]) + " s", "reached",
+                "not reached there (" + text(miss) + " m from it)",
+                text(kPointSlack_m) + " m (positions rounded to 1 mm)", "waypoint");
+          }
+          if (std::abs(miss - u.passes[recorded].second) > kPointSlack_m) {
+            add(p + "[" + std::to_string(n) + "].miss_m", text(u.passes[recorded].second),
+                text(miss), text(kPointSlack_m) + " m (positions rounded to 1 mm)", "waypoint");
+          }
+          ++recorded;
+          ++n;
+        } else if (!crashed_here && reach_sure(u, n, j)) {
+          add(p + "[" + std::to_string(n) + "] at t=" + text(u.t_s[j]) + " s", "not reached",
+              "reached (" + text(distance(u.p_m[j], u.waypoints[n])) + " m from it)",
+              text(kPointSlack_m) + " m (positions rounded to 1 mm)", "waypoint");
+          break;  // the rest would all be out of step
+        }
+      }
+      if (recorded != u.passes.size()) {
+        add(p, std::to_string(u.passes.size()) + " passes",
+            std::to_string(recorded) + " at the samples' ticks, in order", "exact", "waypoint");
+      }
+      const int reached = metrics_.at("uavs").at(i).at("waypoints_reached").get<int>();
+      if (reached != int(u.passes.size())) {
+        add("uavs[" + u.id + "].waypoints_reached", std::to_string(reached),
+            std::to_string(u.passes.size()) + " (waypoint_passes)", "exact", "waypoint");
+      }
+    }
+  }
+
+  // Every planner call is at a decision step of a cooperative UAV whose hold is on, the calls
+  // and their fallbacks number what the metrics say, and every plan is one of them.
+  void planner_calls() {
+    if (!calls_recorded_) return;
+    const long per_step = std::max(1L, std::lround(s_.step_s / s_.tick_s));
+    std::int64_t calls = 0, fallbacks = 0;
+    std::map<std::tuple<long, std::size_t, std::string>, int> with_path;
+    for (const TracePlanRef& pl : plans_) ++with_path[{pl.tick, pl.uav, pl.status}];
+    for (std::size_t i = 0; i < uavs_.size(); ++i) {
+      const UavTrack& u = uavs_[i];
+      const std::string p = "uavs[" + u.id + "].";
+      std::int64_t own_fallbacks = 0;
+      for (const auto& [tick, status] : u.calls) {
+        const bool fallback = status == "no_path" || status == "budget_exhausted";
+        own_fallbacks += fallback;
+        const std::string at = "planner call at t=" + text(time_of(tick)) + " s";
+        if (tick % per_step != 0 || tick < 0 || std::size_t(tick) > u.last()) {
+          add(p + at, "a call", "none (not a decision step of its flight)", "exact", "calls");
+        } else if (!u.cooperative) {
+          add(p + at, "a call", "none (not cooperative)", "exact", "calls");
+        } else if (std::size_t(tick) + 1 <= u.last() && !terminal(u.phase[tick + 1]) &&
+                   u.phase[tick + 1] != Phase::kAvoiding) {
+          add(p + at, "a call", "none (not avoiding after that step)", "exact", "calls");
+        }
+        if (status == "planned" && with_path[{tick, i, status}]-- <= 0) {
+          add(p + at, "planned", "no path in plans", "exact", "calls");
+        }
+      }
+      const json& r = metrics_.at("uavs").at(i);
+      if (r.at("planner_calls").get<std::int64_t>() != std::int64_t(u.calls.size())) {
+        add(p + "planner_calls", r.at("planner_calls").dump(),
+            std::to_string(u.calls.size()) + " (planner_calls listed)", "exact");
+      }
+      if (r.at("fallbacks").get<std::int64_t>() != own_fallbacks) {
+        add(p + "fallbacks", r.at("fallbacks").dump(),
+            std::to_string(own_fallbacks) + " (no_path and budget_exhausted calls)", "exact");
+      }
+      calls += std::int64_t(u.calls.size());
+      fallbacks += own_fallbacks;
+    }
+    for (const TracePlanRef& pl : plans_) {
+      const auto& own = uavs_[pl.uav].calls;
+      const bool called = std::any_of(own.begin(), own.end(), [&](const auto& c) {
+        return c.first == pl.tick && c.second == pl.status;
+      });
+      if (!called) {
+        add("plans (" + uavs_[pl.uav].id + " at t=" + text(time_of(pl.tick)) + " s)", pl.status,
+            "no such planner call", "exact", "calls");
+      }
+    }
+    if (metrics_.at("planner_calls").get<std::int64_t>() != calls) {
+      add("planner_calls", metrics_.at("planner_calls").dump(), std::to_string(calls), "exact");
+    }
+    if (metrics_.at("fallbacks").get<std::int64_t>() != fallbacks) {
+      add("fallbacks", metrics_.at("fallbacks").dump(), std::to_string(fallbacks), "exact");
+    }
+  }
+
   // ---- Per UAV and per run --------------------------------------------------------------------
   void compare_uavs_and_totals() {
     const json& recorded_uavs = metrics_.at("uavs");
@@ -710,19 +887,14 @@ class Checker {
         add(p + "completed", r.at("completed").dump(), done ? "true" : "false", "exact");
       }
       const Vec2 last_wp = u.waypoints.back();
-      const Vec2 leg_from = u.waypoints.size() > 1 ? u.waypoints[u.waypoints.size() - 2] : u.start;
       const Vec2 at_end = u.p_m.back();
       if (done) {
         ++completed;
         time_sum += u.t_s.back();
         const double off = distance(at_end, last_wp);
-        const Vec2 leg = last_wp - leg_from;
-        const bool passed =
-            !s_.radius_only_reach &&
-            (norm2(leg) == 0.0 || dot(at_end - last_wp, leg) >= -kPointSlack_m * norm(leg));
-        if (off > s_.acceptance_radius_m + kPointSlack_m && !passed) {
-          add(p + "completed (last waypoint reached)", "true", text(off) + " m from it, not passed",
-              text(kPointSlack_m) + " m");
+        if (!reach_possible(u, u.waypoints.size() - 1, u.last())) {
+          add(p + "completed (last waypoint reached)", "true",
+              text(off) + " m from it: not reached there", text(kPointSlack_m) + " m");
         }
         if (r.at("waypoints_reached").get<int>() != int(u.waypoints.size())) {
           add(p + "waypoints_reached", r.at("waypoints_reached").dump(),
@@ -833,6 +1005,14 @@ class Checker {
   std::vector<UavTrack> uavs_;
   std::map<std::string, std::size_t> index_of_;
   std::map<long, std::int64_t> recorded_conflicts_;  // by tick
+  struct TracePlanRef {
+    long tick = 0;
+    std::size_t uav = 0;
+    std::string status;
+  };
+  std::vector<TracePlanRef> plans_;
+  bool passes_recorded_ = false;
+  bool calls_recorded_ = false;
   std::vector<Event> recorded_crashes_;
   std::vector<Event> events_;  // crashes the samples allow (sure ones must be recorded)
   std::size_t end_tick_ = 0;

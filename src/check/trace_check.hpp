@@ -9,7 +9,10 @@
 // under crash_rule=sampled), the closest-approach predictions that start and end avoidance,
 // the crashes under the trace's crash rule, which UAVs crashed and when, every tick's turn
 // (never above the UAV's max turn rate) and distance (its speed times the tick), the distance
-// flown, the deviation ratios, the missions completed and the run's duration.
+// flown, the deviation ratios, the missions completed and the run's duration, each waypoint
+// counted as reached (where the rule allows it, at the miss distance recorded, none that it
+// surely counts left out), and the planner calls and fallbacks (at decision steps of UAVs
+// avoiding, numbering what the metrics say, each plan among them).
 #include <cstddef>
 #include <nlohmann/json_fwd.hpp>
 #include <string>

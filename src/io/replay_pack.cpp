@@ -305,6 +305,8 @@ ReplayPacker::ReplayPacker(std::string_view trace_json, std::string_view source)
       if (open_array == "uavs") s.uavs_done = true;
       open_array.clear();
     }
+    // The planner calls are the checker's, not the viewer's: left out of the page.
+    if (depth == 2 && open_array == "planner_calls") return false;
     if (depth != 2 || (open_array != "uavs" && open_array != "plans")) return true;
     if (event != E::object_end && event != E::array_end && event != E::value) return true;
     if (open_array == "uavs") {
@@ -336,7 +338,7 @@ ReplayPacker::ReplayPacker(std::string_view trace_json, std::string_view source)
   s.uavs_done = true;
   for (const json& p : early_plans) s.plan(p);
   for (const auto& [key, value] : doc.items()) {
-    if (key != "uavs" && key != "plans") s.header[key] = value;
+    if (key != "uavs" && key != "plans" && key != "planner_calls") s.header[key] = value;
   }
 }
 

@@ -27,12 +27,17 @@ json metrics_to_json(const RunMetrics& m) {
   }
   json uavs = json::array();
   for (const auto& u : m.uavs) {
+    json passes = json::array();
+    for (const WaypointPass& w : u.waypoint_passes) {
+      passes.push_back({{"time_s", w.time_s}, {"miss_m", w.miss_m}});
+    }
     uavs.push_back({{"id", u.id},
                     {"cooperative", u.cooperative},
                     {"crashed", u.crashed},
                     {"crash_time_s", optional_number(u.crash_time_s)},
                     {"waypoints_reached", u.waypoints_reached},
                     {"waypoints_total", u.waypoints_total},
+                    {"waypoint_passes", std::move(passes)},
                     {"completed", u.completed},
                     {"completion_time_s", optional_number(u.completion_time_s)},
                     {"distance_flown_m", u.distance_flown_m},
@@ -117,6 +122,11 @@ RunMetrics metrics_from_json(const json& j) {
       o.crash_time_s = optional_of(u.at("crash_time_s"));
       o.waypoints_reached = u.at("waypoints_reached").get<int>();
       o.waypoints_total = u.at("waypoints_total").get<int>();
+      if (u.contains("waypoint_passes")) {  // results of before the passes were recorded
+        for (const auto& w : u.at("waypoint_passes")) {
+          o.waypoint_passes.push_back({w.at("time_s").get<double>(), w.at("miss_m").get<double>()});
+        }
+      }
       o.completed = u.at("completed").get<bool>();
       o.completion_time_s = optional_of(u.at("completion_time_s"));
       o.distance_flown_m = u.at("distance_flown_m").get<double>();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -34,7 +35,7 @@ CREATE TABLE IF NOT EXISTS uavs(
   crash_time_s REAL, waypoints_reached INTEGER, waypoints_total INTEGER, completed INTEGER,
   completion_time_s REAL, distance_flown_m REAL, straight_length_m REAL,
   deviation_ratio REAL, planner_calls INTEGER, fallbacks INTEGER,
-  cooperative INTEGER NOT NULL DEFAULT 1,
+  cooperative INTEGER NOT NULL DEFAULT 1, waypoint_miss_max_m REAL, waypoint_misses_m TEXT,
   PRIMARY KEY(run_id, uav_index));
 )sql";
 
@@ -137,6 +138,23 @@ std::string first_difference(const std::string& a, const std::string& b) {
                           nlohmann::json::parse(b, nullptr, false), "");
 }
 
+// uavs.csv's record of the waypoints reached: the farthest a UAV was from one when it counted,
+// and every miss distance in order, to the millimetre, separated by spaces.
+std::optional<double> waypoint_miss_max_m(const UavOutcome& u) {
+  std::optional<double> most;
+  for (const WaypointPass& w : u.waypoint_passes) most = std::max(most.value_or(0.0), w.miss_m);
+  return most;
+}
+std::string waypoint_misses_m(const UavOutcome& u) {
+  std::string out;
+  for (const WaypointPass& w : u.waypoint_passes) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%s%.3f", out.empty() ? "" : " ", w.miss_m);
+    out += buf;
+  }
+  return out;
+}
+
 }  // namespace
 
 ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") {
@@ -165,6 +183,13 @@ ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") 
     // Likewise stores from before studies over course files: every run was of the seeded grid.
     if (!Statement(db_, "SELECT 1 FROM pragma_table_info('runs') WHERE name='course'").step()) {
       exec("ALTER TABLE runs ADD COLUMN course TEXT NOT NULL DEFAULT '';");
+    }
+    // And from before the waypoints' miss distances were recorded: unknown for those runs.
+    if (!Statement(db_, "SELECT 1 FROM pragma_table_info('uavs') WHERE name='waypoint_misses_m'")
+             .step()) {
+      exec(
+          "ALTER TABLE uavs ADD COLUMN waypoint_miss_max_m REAL;"
+          "ALTER TABLE uavs ADD COLUMN waypoint_misses_m TEXT;");
     }
     Statement get(db_, "SELECT value FROM meta WHERE key='format'");
     if (get.step()) {
@@ -231,7 +256,7 @@ void ResultsStore::add(std::span<const RunRecord> records) {
   try {
     Statement run(db_,
                   "INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    Statement uav(db_, "INSERT INTO uavs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement uav(db_, "INSERT INTO uavs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     for (const auto& r : records) {
       const RunMetrics& m = r.metrics;
       const std::string id = r.key.id();
@@ -278,6 +303,8 @@ void ResultsStore::add(std::span<const RunRecord> records) {
             .bind(13, u.planner_calls)
             .bind(14, u.fallbacks)
             .bind(15, u.cooperative)
+            .bind(16, waypoint_miss_max_m(u))
+            .bind(17, waypoint_misses_m(u))
             .run_and_reset();
       }
     }

@@ -122,6 +122,11 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset, const 
     }
     w.raw("}");
   });
+  w.raw(",\"planner_calls\":").list(trace.calls.size(), [&](std::size_t i) {
+    const TraceCall& c = trace.calls[i];
+    w.raw("[").number(mm(c.time_s)).raw(",").value(scenario.uavs[c.uav].id);
+    w.raw(",\"").raw(to_string(c.status)).raw("\"]");
+  });
   w.raw(",\"conflicts\":").list(trace.conflicts.size(), [&](std::size_t i) {
     w.raw("[").number(mm(trace.conflicts[i].time_s)).raw(",").integer(trace.conflicts[i].pairs);
     w.raw("]");

@@ -200,9 +200,8 @@ void SimulatedFleet::step(double now_s) {
   for (auto& v : vehicles_) {
     if (!v->airborne) continue;
     const std::uint16_t seq = v->current_seq();
-    const int reached = v->autopilot.advance(v->mission, sim);
-    for (int k = 0; k < reached && v->mission.cooperative; ++k) {
-      transmit_(v->sender.frame(MissionItemReached{std::uint16_t(seq + k)}));
+    if (v->autopilot.advance(v->mission, sim) && v->mission.cooperative) {
+      transmit_(v->sender.frame(MissionItemReached{seq}));
     }
     if (v->autopilot.finished(v->mission)) {
       v->airborne = false;

@@ -24,21 +24,19 @@ FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParam
   return fly_tick(pose, m.spec, command, sim.tick_s);
 }
 
-int Autopilot::advance(const UavMission& m, const SimParams& sim) {
-  int reached = 0;
-  const auto reached_next = [&] {
-    const Vec2 w = m.waypoints[next_waypoint];
-    return sim.radius_only_reach
-               ? distance(pose.position, w) <= sim.acceptance_radius_m
-               : waypoint_reached(pose.position, leg_from, w, sim.acceptance_radius_m);
-  };
-  while (next_waypoint < m.waypoints.size() && reached_next()) {
-    leg_from = m.waypoints[next_waypoint];
-    ++next_waypoint;
-    ++reached;
-    pursuit = PathPursuit();  // the plan led to the waypoint just reached
-  }
-  return reached;
+std::optional<double> Autopilot::advance(const UavMission& m, const SimParams& sim) {
+  if (next_waypoint >= m.waypoints.size()) return std::nullopt;
+  const Vec2 w = m.waypoints[next_waypoint];
+  const double miss = distance(pose.position, w);
+  const bool reached = sim.radius_only_reach
+                           ? miss <= sim.acceptance_radius_m
+                           : waypoint_reached(pose.position, leg_from, w, sim.acceptance_radius_m,
+                                              sim.pass_bound_turn_radii * m.spec.turn_radius_m());
+  if (!reached) return std::nullopt;
+  leg_from = w;
+  ++next_waypoint;
+  pursuit = PathPursuit();  // the plan led to the waypoint just reached
+  return miss;
 }
 
 }  // namespace uavca

@@ -3,6 +3,7 @@
 // The simulator flies it, flies a copy ahead to predict a cooperative UAV's claimed path, and
 // `uavca sitl` flies its simulated vehicles with it, so all three fly alike.
 #include <cstddef>
+#include <optional>
 
 #include "sim/guidance.hpp"
 #include "sim/sim_params.hpp"
@@ -20,8 +21,9 @@ struct Autopilot {
 
   // One tick; returns the pose flown to, unclamped.
   [[nodiscard]] FlownTick fly(const Field& field, const UavMission& m, const SimParams& sim);
-  // Moves on past the waypoints reached; the number reached.
-  int advance(const UavMission& m, const SimParams& sim);
+  // Moves on past the next waypoint if it is reached (one a tick at most); how far from it
+  // the UAV was then.
+  std::optional<double> advance(const UavMission& m, const SimParams& sim);
   [[nodiscard]] bool finished(const UavMission& m) const {
     return next_waypoint >= m.waypoints.size();
   }

@@ -19,6 +19,12 @@ struct CrashEvent {
   double distance_m = 0;  // their least distance (0 for a same-cell crash under the cell rule)
 };
 
+// A waypoint counted as reached: when, and how far from it the UAV then was.
+struct WaypointPass {
+  double time_s = 0.0;
+  double miss_m = 0.0;
+};
+
 struct UavOutcome {
   std::string id;
   bool cooperative = true;  // false: it never avoided (UavMission::cooperative)
@@ -26,6 +32,7 @@ struct UavOutcome {
   std::optional<double> crash_time_s;
   int waypoints_reached = 0;
   int waypoints_total = 0;
+  std::vector<WaypointPass> waypoint_passes;  // one per waypoint reached, in order
   bool completed = false;
   std::optional<double> completion_time_s;
   double distance_flown_m = 0.0;

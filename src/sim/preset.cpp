@@ -19,6 +19,8 @@ const ParamTable<SimParams>& SimParams::table() {
                 "arc: a turn-rate-limited arc per tick; step: turn, then straight")
         .flag("radius_only_reach", &SimParams::radius_only_reach,
               "a waypoint is reached only within the acceptance radius, not once passed")
+        .real("pass_bound_turn_radii", &SimParams::pass_bound_turn_radii, "", 0, 1e6,
+              "a waypoint passed counts as reached only within this many turn radii of it")
         .flag("start_north", &SimParams::start_north,
               "a UAV with no heading starts north, not toward its first waypoint")
         .real("max_time_s", &SimParams::max_time_s, "s", 0, kUnbounded, "a run ends at this time")

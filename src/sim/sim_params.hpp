@@ -56,8 +56,10 @@ struct SimParams {
 
   int kinematics = int(TickKinematics::kArc);
   // A waypoint is reached within the acceptance radius, or (unless radius_only_reach) once the
-  // UAV has crossed the line through it across its leg (world/mission.hpp).
+  // UAV has crossed the line through it across its leg within this many of its turn radii of it
+  // (world/mission.hpp). At most one waypoint a tick.
   bool radius_only_reach = false;
+  double pass_bound_turn_radii = 1.0;
   // A UAV whose scenario gives no heading starts pointed at its first waypoint, or (with
   // start_north, as AU_UAV_ROS starts every plane) north.
   bool start_north = false;

@@ -288,6 +288,7 @@ class Run {
     ++metrics_.planner_calls;
     ++f.outcome.planner_calls;
     metrics_.nodes_expanded += std::int64_t(result.nodes_expanded);
+    if (trace_) trace_->calls.push_back({now, airborne[a], result.status});
 
     if (is_fallback(result.status)) {
       ++metrics_.fallbacks;
@@ -417,7 +418,7 @@ class Run {
     // then are the planes removed. So a plane's last waypoint and its collision can fall in
     // the same update, and a colliding pair is also a conflict.
     const bool evaluator = sim_.crash() == CrashRule::kSampled;
-    if (evaluator) reach_waypoints();
+    if (evaluator) reach_waypoints(end);
     std::vector<std::size_t> hit;
     int conflicts = 0;
     // Broad phase: only pairs closer than the crash distance (under a rule that checks it
@@ -443,20 +444,24 @@ class Run {
     }
     count_conflicts(end, conflicts);
     remove_crashed(hit, end);
-    if (!evaluator) reach_waypoints();
+    if (!evaluator) reach_waypoints(end);
 
     for (auto& f : flights_) {
       if (!f.airborne || !f.autopilot.finished(*f.mission)) continue;
       f.airborne = false;
       f.outcome.completed = true;
       f.outcome.completion_time_s = end;
-      f.short_of_last_m = distance(f.pose().position, f.mission->waypoints.back());
+      f.short_of_last_m = f.outcome.waypoint_passes.back().miss_m;
     }
   }
 
-  void reach_waypoints() {
+  void reach_waypoints(double time) {
     for (auto& f : flights_) {
-      if (f.airborne) f.outcome.waypoints_reached += f.autopilot.advance(*f.mission, sim_);
+      if (!f.airborne) continue;
+      if (const auto miss = f.autopilot.advance(*f.mission, sim_)) {
+        ++f.outcome.waypoints_reached;
+        f.outcome.waypoint_passes.push_back({time, *miss});
+      }
     }
   }
 

@@ -38,10 +38,19 @@ struct TraceConflicts {
   int pairs = 0;
 };
 
+// One time a planner was asked, whatever it answered: what the checker counts planner_calls and
+// fallbacks from (plans holds only the answers that carried a path).
+struct TraceCall {
+  double time_s = 0.0;
+  std::size_t uav = 0;
+  PlanStatus status = PlanStatus::kPlanned;
+};
+
 struct Trace {
   double tick_s = 0.1;
   std::vector<std::vector<TraceSample>> samples;  // per UAV, in scenario order
   std::vector<TracePlan> plans;
+  std::vector<TraceCall> calls;
   std::vector<TraceConflicts> conflicts;  // decision steps with at least one pair in conflict
 };
 

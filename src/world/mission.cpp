@@ -5,10 +5,15 @@
 
 namespace uavca {
 
-bool waypoint_reached(Vec2 position, Vec2 leg_from, Vec2 waypoint, double acceptance_radius_m) {
-  if (distance(position, waypoint) <= acceptance_radius_m) return true;
+bool waypoint_reached(Vec2 position, Vec2 leg_from, Vec2 waypoint, double acceptance_radius_m,
+                      double pass_bound_m) {
+  const double miss = distance(position, waypoint);
+  if (miss <= acceptance_radius_m) return true;
+  if (miss > pass_bound_m) return false;
   const Vec2 leg = waypoint - leg_from;
-  if (norm2(leg) == 0.0) return true;  // a waypoint on top of the previous one
+  // A waypoint on top of the previous one has no line: the UAV reached that one within the
+  // bound a tick ago, and is within it still.
+  if (norm2(leg) == 0.0) return true;
   return dot(position - waypoint, leg) >= 0.0;
 }
 

@@ -205,6 +205,88 @@ TEST(TraceCheck, CatchesChangedRecordedMetrics) {
   }
 }
 
+// An A* run: UAVs avoid, so there are planner calls, and its waypoints are recorded.
+json astar_trace() {
+  const Flown f = fly("thesis", "astar-conservative", 16, 500.0, 5);
+  const TraceCheck check = check_trace(f.trace, "trace");
+  EXPECT_TRUE(check.agrees()) << listing(check);
+  return f.trace;
+}
+
+TEST(TraceCheck, CatchesAWaypointCountedWhereItWasNotFlownNear) {
+  const json original = astar_trace();
+  // The first UAV with two waypoint passes or more.
+  std::size_t u = 0;
+  while (u < original["metrics"]["uavs"].size() &&
+         original["metrics"]["uavs"][u]["waypoint_passes"].size() < 2) {
+    ++u;
+  }
+  ASSERT_LT(u, original["metrics"]["uavs"].size());
+  const double tick = original["tick_s"].get<double>();
+  const std::string id = original["uavs"][u]["id"].get<std::string>();
+  {
+    // Counted 5 s early: too far from it then, and the check names it.
+    json trace = original;
+    auto& pass = trace["metrics"]["uavs"][u]["waypoint_passes"][1];
+    pass["time_s"] = pass["time_s"].get<double>() - 50 * tick;
+    const TraceCheck check = check_trace(trace, "doctored");
+    EXPECT_TRUE(names(check, "uavs[" + id + "].waypoint_passes[1] at t=")) << listing(check);
+  }
+  {
+    // Counted one tick late: the tick it surely counted at went by without it. (A pass within
+    // a millimetre of the acceptance radius may go either way, so one clear of it.)
+    json trace = original;
+    auto& passes = trace["metrics"]["uavs"][u]["waypoint_passes"];
+    std::size_t k = 0;
+    while (k < passes.size() && passes[k]["miss_m"].get<double>() > 9.99) ++k;
+    ASSERT_LT(k, passes.size());
+    passes[k]["time_s"] = passes[k]["time_s"].get<double>() + tick;
+    const TraceCheck check = check_trace(trace, "doctored");
+    EXPECT_TRUE(names(check, "uavs[" + id + "].waypoint_passes[" + std::to_string(k) + "] at t="))
+        << listing(check);
+  }
+  {
+    json trace = original;
+    auto& pass = trace["metrics"]["uavs"][u]["waypoint_passes"][0];
+    pass["miss_m"] = pass["miss_m"].get<double>() + 0.01;
+    EXPECT_TRUE(names(check_trace(trace, "doctored"), "waypoint_passes[0].miss_m"));
+  }
+  {
+    json trace = original;
+    trace["metrics"]["uavs"][u]["waypoint_passes"].erase(1);
+    EXPECT_TRUE(names(check_trace(trace, "doctored"), "uavs[" + id + "].waypoint"));
+  }
+}
+
+TEST(TraceCheck, CatchesPlannerCallsThatDoNotAddUp) {
+  const json original = astar_trace();
+  ASSERT_GT(original["planner_calls"].size(), 10u);
+  {
+    json trace = original;
+    trace["planner_calls"].erase(3);
+    const TraceCheck check = check_trace(trace, "doctored");
+    EXPECT_TRUE(names(check, "planner_calls")) << listing(check);
+  }
+  {
+    // A call made a fallback: the UAV's and the run's fallbacks no longer add up.
+    json trace = original;
+    for (auto& c : trace["planner_calls"]) {
+      if (c[2] == "keep_plan" || c[2] == "planned") {
+        c[2] = "no_path";
+        break;
+      }
+    }
+    const TraceCheck check = check_trace(trace, "doctored");
+    EXPECT_TRUE(names(check, "fallbacks")) << listing(check);
+  }
+  {
+    // A call half a decision step late.
+    json trace = original;
+    trace["planner_calls"][0][0] = trace["planner_calls"][0][0].get<double>() + 0.5;
+    EXPECT_TRUE(names(check_trace(trace, "doctored"), "planner call at t="));
+  }
+}
+
 TEST(TraceCheck, MalformedTracesAreInputErrors) {
   EXPECT_THROW((void)check_trace_text("not json", "a"), InputError);
   EXPECT_THROW((void)check_trace_text("{\"format\": \"other\"}", "b"), InputError);

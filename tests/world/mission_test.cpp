@@ -1,4 +1,5 @@
-// When a waypoint counts as reached (SPEC 1): within the acceptance radius, or once passed.
+// When a waypoint counts as reached (SPEC 1): within the acceptance radius, or once passed
+// within the pass bound.
 #include "world/mission.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,10 @@
 
 namespace uavca {
 namespace {
+
+// The thesis's UAV: acceptance radius 10 m, one turn radius (13 m) of pass bound.
+constexpr double kRadius = 10.0;
+constexpr double kBound = 13.0;
 
 TEST(WaypointReached, Table) {
   const Vec2 from{0.0, 0.0};
@@ -24,23 +29,29 @@ TEST(WaypointReached, Table) {
       {{89.99, 0.0}, false, "just outside the radius, before the line"},
       {{91.0, 5.0}, false, "outside the radius (10.3 m), before the line"},
       {{50.0, 0.0}, false, "half way"},
-      {{99.0, 40.0}, false, "abeam but before the perpendicular line"},
-      {{100.0, 40.0}, true, "on the perpendicular line"},
-      {{100.5, 30.0}, true, "passed the perpendicular line, far to the side"},
-      {{130.0, -60.0}, true, "well past"},
+      {{99.0, 12.0}, false, "abeam within the bound but before the perpendicular line"},
+      {{100.0, 12.0}, true, "on the perpendicular line, within the bound"},
+      {{100.0, 13.0}, true, "on the perpendicular line, exactly on the bound"},
+      {{100.0, 13.01}, false, "on the perpendicular line, just beyond the bound"},
+      {{100.5, 30.0}, false, "passed the perpendicular line, far to the side"},
+      {{100.5, -12.5}, true, "passed, within the bound on the other side"},
+      {{130.0, -60.0}, false, "well past, far away"},
       {{-50.0, 0.0}, false, "behind the leg's start"},
   };
   for (const auto& c : cases) {
-    EXPECT_EQ(waypoint_reached(c.position, from, wp, 10.0), c.reached) << c.why;
+    EXPECT_EQ(waypoint_reached(c.position, from, wp, kRadius, kBound), c.reached) << c.why;
   }
 }
 
 TEST(WaypointReached, DiagonalLegAndDegenerateLeg) {
   // Leg toward the north-east: the perpendicular line through (100, 100) is x + y = 200.
-  EXPECT_FALSE(waypoint_reached({130.0, 69.0}, {0.0, 0.0}, {100.0, 100.0}, 10.0));
-  EXPECT_TRUE(waypoint_reached({130.0, 71.0}, {0.0, 0.0}, {100.0, 100.0}, 10.0));
-  // A waypoint on top of the previous one is reached at once.
-  EXPECT_TRUE(waypoint_reached({300.0, 300.0}, {50.0, 50.0}, {50.0, 50.0}, 10.0));
+  EXPECT_FALSE(waypoint_reached({108.0, 91.0}, {0.0, 0.0}, {100.0, 100.0}, kRadius, kBound));
+  EXPECT_TRUE(waypoint_reached({109.0, 92.0}, {0.0, 0.0}, {100.0, 100.0}, kRadius, kBound));
+  // Past the line by the same margin, but 42 m away.
+  EXPECT_FALSE(waypoint_reached({130.0, 71.0}, {0.0, 0.0}, {100.0, 100.0}, kRadius, kBound));
+  // A waypoint on top of the previous one counts within the bound, as the previous one did.
+  EXPECT_TRUE(waypoint_reached({62.0, 50.0}, {50.0, 50.0}, {50.0, 50.0}, kRadius, kBound));
+  EXPECT_FALSE(waypoint_reached({300.0, 300.0}, {50.0, 50.0}, {50.0, 50.0}, kRadius, kBound));
 }
 
 TEST(UavMission, InitialHeadingPointsAtTheFirstWaypointWhenLeftOut) {
