@@ -70,7 +70,7 @@ uavca_test(uavca_sim_test
           sim/preset_test.cpp sim/metrics_test.cpp sim/acceptance_test.cpp
           sim/comparison_acceptance_test.cpp sim/intent_acceptance_test.cpp
           sim/auburn_preset_test.cpp sim/tick_pairs_test.cpp
-          sim/parallel_planning_test.cpp sim/autopilot_test.cpp
+          sim/parallel_planning_test.cpp sim/autopilot_test.cpp sim/flown_plan_test.cpp
   DEPS uavca::sim uavca::planners uavca::study uavca::io)
 
 uavca_test(uavca_io_test

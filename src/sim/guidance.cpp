@@ -16,11 +16,16 @@ double heading_to(const Pose& pose, Vec2 target) {
 double PathPursuit::command(const Pose& pose, double lookahead_m) {
   if (path_.empty()) return pose.heading_rad;
   if (path_.size() == 1) return heading_to(pose, path_.front());
-  // 1) project the UAV on the path, from its current segment on
+  // 1) project the UAV on the path, from its current segment on, over the segments that start
+  // within three look-aheads along it: a path that loops back near itself (a space-time plan
+  // that circles to let an intruder by: 82 m round at the thesis's turn radius) must be flown
+  // round the loop, not cut across it.
   double best_d2 = std::numeric_limits<double>::infinity();
   std::size_t best_seg = progress_;
   double best_s = 0.0;
-  for (std::size_t i = progress_; i + 1 < path_.size(); ++i) {
+  double along = 0.0;
+  for (std::size_t i = progress_; i + 1 < path_.size() && along <= 3.0 * lookahead_m;
+       along += distance(path_[i], path_[i + 1]), ++i) {
     const Vec2 a = path_[i];
     const Vec2 ab = path_[i + 1] - a;
     const double len2 = norm2(ab);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <optional>
@@ -262,9 +263,27 @@ double least_distance_along(const PlanRequest& r, const PlanResult& plan, const 
   return least;
 }
 
-// Random encounters with up to 15 intruders flying straight at 5 m/s, each starting beyond the
-// clearance: every plan of the swept rule, flown as timed, keeps the clearance from every
-// prediction; the thesis's cell rule, on the same draws, does not.
+// An encounter with up to 15 intruders flying straight at 5 m/s, each heading for a point near
+// the UAV's straight path at about the time the UAV gets there, and starting beyond `clear_m`.
+Encounter random_encounter(Rng& rng, double clear_m) {
+  Encounter s;
+  s.own_m = {rng.uniform(150, 350), rng.uniform(150, 350)};
+  s.heading_rad = rng.uniform(0, 2 * kPi);
+  s.goal_m = s.own_m + heading_unit(s.heading_rad + rng.uniform(-0.5, 0.5)) * 120.0;
+  const int intruders = 1 + int(rng.uniform(0, 15));
+  while (int(s.intruders.size()) < intruders) {
+    const double along_m = rng.uniform(10, 110);
+    const Vec2 meet = s.own_m + heading_unit(s.heading_rad) * along_m +
+                      Vec2{rng.uniform(-10, 10), rng.uniform(-10, 10)};
+    const Vec2 v = heading_unit(rng.uniform(0, 2 * kPi)) * 5.0;
+    const Track t{meet - v * (along_m / 5.0 + rng.uniform(-3, 3)), v};
+    if (distance(t.position_m, s.own_m) > clear_m) s.intruders.push_back(t);
+  }
+  return s;
+}
+
+// Random encounters: every plan of the swept rule, flown as timed, keeps the clearance from
+// every prediction; the thesis's cell rule, on the same draws, does not.
 TEST_P(AstarBothHeuristics, SweptPlansKeepTheClearanceFromEveryPrediction) {
   AstarParams swept = ample_budget();
   swept.danger_model = int(DangerModel::kSwept);
@@ -277,21 +296,7 @@ TEST_P(AstarBothHeuristics, SweptPlansKeepTheClearanceFromEveryPrediction) {
   int cell_passes_closer = 0;
   constexpr int kEncounters = 60;
   for (int e = 0; e < kEncounters; ++e) {
-    Encounter s;
-    s.own_m = {rng.uniform(150, 350), rng.uniform(150, 350)};
-    s.heading_rad = rng.uniform(0, 2 * kPi);
-    s.goal_m = s.own_m + heading_unit(s.heading_rad + rng.uniform(-0.5, 0.5)) * 120.0;
-    const int intruders = 1 + int(rng.uniform(0, 15));
-    while (int(s.intruders.size()) < intruders) {
-      // Heading for a point near the UAV's straight path, at about the time the UAV gets there.
-      const double along_m = rng.uniform(10, 110);
-      const Vec2 meet = s.own_m + heading_unit(s.heading_rad) * along_m +
-                        Vec2{rng.uniform(-10, 10), rng.uniform(-10, 10)};
-      const Vec2 v = heading_unit(rng.uniform(0, 2 * kPi)) * 5.0;
-      const Track t{meet - v * (along_m / 5.0 + rng.uniform(-3, 3)), v};
-      if (distance(t.position_m, s.own_m) > swept.danger_clearance_m + 1.0)
-        s.intruders.push_back(t);
-    }
+    const Encounter s = random_encounter(rng, swept.danger_clearance_m + 1.0);
     const PlanRequest r = request_of(s);
     const PlanResult plan = swept_planner.plan(r);
     if (plan.status == PlanStatus::kPlanned) ++planned;
@@ -311,6 +316,99 @@ TEST_P(AstarBothHeuristics, SweptPlansKeepTheClearanceFromEveryPrediction) {
   EXPECT_GE(planned, kEncounters * 9 / 10);
   // The draw is hard enough that the thesis's rule lets plans through that pass closer.
   EXPECT_GT(cell_passes_closer, 0);
+}
+
+// Whether some sequence of one-second moves the UAV can fly (straight, or turning either way at
+// its full rate: world/kinematics.hpp) keeps it `clear_m` from every intruder, sampled every
+// 0.1 s, for `horizon_steps` seconds: a brute-force search that shares nothing with the planner.
+bool escapable(const Encounter& s, double clear_m, int horizon_steps) {
+  const UavSpec spec;
+  const auto clear_until = [&](const Pose& from, double t0, double command) -> std::optional<Pose> {
+    Pose p = from;
+    for (int k = 1; k <= 10; ++k) {
+      p = fly_tick(p, spec, command, 0.1).pose;
+      for (const Track& t : s.intruders) {
+        if (distance(p.position, t.position_m + t.velocity_mps * (t0 + 0.1 * k)) < clear_m) {
+          return std::nullopt;
+        }
+      }
+    }
+    return p;
+  };
+  const auto search = [&](const auto& self, const Pose& p, int step) -> bool {
+    if (step == horizon_steps) return true;
+    for (const int turn : {0, 1, -1}) {
+      const auto next = clear_until(p, step, p.heading_rad + turn * spec.max_turn_rate_rad_s);
+      if (next && kThesisField.contains(next->position) && self(self, *next, step + 1)) {
+        return true;
+      }
+    }
+    return false;
+  };
+  return search(search, Pose{s.own_m, s.heading_rad}, 0);
+}
+
+// The flyable form on the same kind of draw: each plan starts where the UAV is, turns no faster
+// than the UAV can (the heading between successive points, measured from the points alone,
+// changes by at most the turn rate times a decision step; the first point is within half of
+// that of the UAV's heading; the last straight run onto the waypoint turns at most one and a
+// half steps' worth at its start), spaces its points one decision step's flight apart, and
+// keeps the clearance from every prediction along its chords (which are within 6 cm of the
+// arcs the UAV flies).
+TEST_P(AstarBothHeuristics, FlyablePlansTurnAsTheUavCanAndKeepTheClearance) {
+  AstarParams flyable = ample_budget();
+  flyable.motion = 1;
+  flyable.danger_model = int(DangerModel::kSwept);
+  flyable.node_budget = 20000;
+  AstarPlanner planner(GetParam(), flyable);
+  Rng rng(11);
+  const UavSpec spec;
+  const double per_step = spec.max_turn_rate_rad_s * 1.0;
+  const double turn_m = spec.speed_mps * std::sin(0.5 * per_step) / (0.5 * per_step);
+  int planned = 0, escapable_draws = 0, planned_escapable = 0;
+  constexpr int kEncounters = 60;
+  for (int e = 0; e < kEncounters; ++e) {
+    const Encounter s = random_encounter(rng, flyable.danger_clearance_m + 1.0);
+    const PlanRequest r = request_of(s);
+    const PlanResult plan = planner.plan(r);
+    const bool escape = escapable(s, flyable.danger_clearance_m, 10);
+    escapable_draws += escape;
+    if (plan.status == PlanStatus::kPlanned) {
+      ++planned;
+      planned_escapable += escape;
+    }
+    // A fallback with no move (every first move blocked) leaves the UAV on its last plan.
+    if (plan.path_m.empty()) {
+      EXPECT_TRUE(is_fallback(plan.status)) << e;
+      continue;
+    }
+    double heading = s.heading_rad;
+    Vec2 from = s.own_m;
+    for (std::size_t i = 0; i < plan.path_m.size(); ++i) {
+      const Vec2 chord = plan.path_m[i] - from;
+      const double chord_heading = heading_of(chord);
+      const bool last_run = plan.status == PlanStatus::kPlanned && i + 1 == plan.path_m.size();
+      const double allowed = (i == 0 ? 0.5 : last_run ? 1.5 : 1.0) * per_step + 1e-9;
+      EXPECT_LE(std::abs(wrap_pi(chord_heading - heading)), allowed)
+          << "encounter " << e << ", point " << i;
+      if (!last_run) {
+        // Straight on (5 m), or an arc at the full rate (its chord 5 m x sin(x)/x, x half the
+        // turn).
+        const double length = norm(chord);
+        EXPECT_TRUE(std::abs(length - spec.speed_mps) < 1e-6 || std::abs(length - turn_m) < 1e-6)
+            << "encounter " << e << ", point " << i << ": " << length << " m";
+      }
+      heading = chord_heading;
+      from = plan.path_m[i];
+    }
+    for (const Track& t : s.intruders) {
+      EXPECT_GE(least_distance_along(r, plan, t), flyable.danger_clearance_m - 0.1)
+          << "encounter " << e << ", status " << to_string(plan.status);
+    }
+  }
+  std::printf("flyable: %d of %d planned; %d of the %d escapable draws\n", planned, kEncounters,
+              planned_escapable, escapable_draws);
+  EXPECT_GE(planned_escapable, escapable_draws * 9 / 10);
 }
 
 // The UAV is near its cell's south-west corner; an intruder 8.8 m south of it flies north. The

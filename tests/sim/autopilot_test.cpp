@@ -10,11 +10,12 @@
 
 #include "core/angle.hpp"
 #include "sim/sim_params.hpp"
+#include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
-const Field kField{500.0, 5.0};
+using testing_support::kThesisField;
 
 UavMission mission_from(Vec2 start, double heading_rad, std::vector<Vec2> waypoints) {
   UavMission m;
@@ -40,7 +41,7 @@ struct Reach {
 };
 Reach fly_to_next(Autopilot& a, const UavMission& m, const SimParams& sim, int max_ticks) {
   for (int k = 1; k <= max_ticks; ++k) {
-    a.pose = a.fly(kField, m, sim).pose;
+    a.pose = a.fly(kThesisField, m, sim).pose;
     const Vec2 w = m.waypoints[a.next_waypoint];
     if (const auto miss = a.advance(m, sim)) return {k, distance(a.pose.position, w), *miss};
   }
@@ -83,7 +84,7 @@ TEST(Autopilot, AWaypointPassedFarToTheSideIsNotReached) {
   a.leg_from = {220.0, 200.0};  // the leg runs north, so its line through the waypoint is y = 300
   a.pursuit = PathPursuit({{250.0, 200.0}, {250.0, 350.0}});
   for (int k = 0; k < 280; ++k) {  // 140 m: 50 m past the line
-    a.pose = a.fly(kField, m, sim).pose;
+    a.pose = a.fly(kThesisField, m, sim).pose;
     ASSERT_FALSE(a.advance(m, sim))
         << "counted at " << a.pose.position.x << ", " << a.pose.position.y << ", "
         << distance(a.pose.position, m.waypoints[0]) << " m away";
@@ -114,7 +115,7 @@ TEST(Autopilot, RadiusOnlyReachIgnoresTheLine) {
   a.leg_from = {238.0, 200.0};
   a.pursuit = PathPursuit({{250.0, 200.0}, {250.0, 350.0}});  // 12 m east: within the bound
   for (int k = 0; k < 280; ++k) {
-    a.pose = a.fly(kField, m, sim).pose;
+    a.pose = a.fly(kThesisField, m, sim).pose;
     ASSERT_FALSE(a.advance(m, sim));
   }
   sim.radius_only_reach = false;

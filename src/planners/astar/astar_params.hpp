@@ -37,6 +37,11 @@ struct AstarParams {
   // reaching the goal. 12 cells = 60 m, twice the conflict distance: "only the minimum
   // requirement of safety" (thesis 3.3.3).
   double aggressive_reach_cells = 12.0;
+  // How the search moves (planners/astar/astar_planner.cpp): 0 = `grid`, the thesis's (from the
+  // UAV's cell, 8 headings, one cell a move, a 45 degree turn at most); 1 = `flyable`, from the
+  // UAV's own position and heading, each move one decision step of flight, straight or turning
+  // at the turn-rate limit: what the UAV's kinematics fly, so a plan is flyable as planned.
+  int motion = 0;
   // Which dangerous grids (planners/astar/danger_grid.hpp): 0 = `cell`, the thesis's (the
   // predicted cell at the arrival step, and swaps); 1 = `swept`, every moment of every move.
   int danger_model = 0;

@@ -10,6 +10,7 @@
 #include "plan/thread_scratch.hpp"
 #include "planners/astar/danger_grid.hpp"
 #include "planners/astar/heuristics.hpp"
+#include "world/kinematics.hpp"
 
 namespace uavca {
 
@@ -39,8 +40,10 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
           .real("aggressive_tie_break", &AstarParams::aggressive_tie_break, "", 0, 1e6,
                 "added per intruder ahead on the right: breaks mirror-image ties");
     }
-    p.choice("danger_model", &AstarParams::danger_model, {"cell", "swept"},
-             "dangerous grids: the thesis's cell at the arrival step, or every moment of a move")
+    p.choice("motion", &AstarParams::motion, {"grid", "flyable"},
+             "moves: the thesis's 8-heading cell grid, or decision steps flown at the turn rate")
+        .choice("danger_model", &AstarParams::danger_model, {"cell", "swept"},
+                "dangerous grids: the thesis's cell at the arrival step, or every moment of a move")
         .integer("danger_radius_cells", &AstarParams::danger_radius_cells, "cells", 0, 100,
                  "cell rule: cells this close to an intruder's predicted cell are blocked")
         .real("danger_clearance_m", &AstarParams::danger_clearance_m, "m", 0, 1e4,
@@ -157,6 +160,141 @@ class SpaceTimeGrid {
   int cells_;
 };
 
+// The flyable form's node: where the UAV is and how it heads, exactly as its kinematics fly
+// there, after a whole number of decision steps (or, at the goal, part of one more).
+struct FlownState {
+  Vec2 position_m;
+  double heading_rad = 0.0;
+  double elapsed_s = 0.0;
+  int step = 0;
+  Cell cell;
+  bool at_goal = false;
+};
+
+// The search of the flyable form: from the UAV's own pose, each move one decision step flown
+// straight or turning either way at the turn-rate limit (world/kinematics.hpp's arc, so a chain
+// of moves is what the UAV flies), and a last straight run onto the waypoint once it is within
+// one move's length. The closed list keys a node by its cell, its heading to 1/16 of a turn and
+// its time step, as hybrid A* does (Dolgov et al. 2008): two nodes in the same cell, heading
+// and step are taken as one. The heuristics and the dangerous grids are the grid form's, read
+// at the node's cell, with the node's own heading as the move's direction.
+class FlyableSpace {
+ public:
+  using State = FlownState;
+  static constexpr int kSectors = 16;
+
+  FlyableSpace(const Field& field, const DangerGrid& danger, Vec2 goal_m, double step_s,
+               const UavSpec& spec, HeuristicKind kind, const AstarParams& params)
+      : field_(field),
+        danger_(danger),
+        goal_(field.cell_of(goal_m)),
+        goal_m_(goal_m),
+        step_s_(step_s),
+        spec_(spec),
+        move_m_(spec.speed_mps * step_s),
+        move_cells_(move_m_ / field.cell_m),
+        turn_rad_(spec.max_turn_rate_rad_s * step_s),
+        kind_(kind),
+        params_(params),
+        cells_(field.cells_per_side()) {}
+
+  [[nodiscard]] State start(const Pose& own) const {
+    return {own.position,
+            own.heading_rad,
+            0.0,
+            0,
+            field_.cell_of(own.position),
+            distance(own.position, goal_m_) == 0.0};
+  }
+
+  [[nodiscard]] std::uint64_t key(const State& s) const {
+    const auto sector =
+        std::uint64_t(std::lround(wrap_two_pi(s.heading_rad) / (2.0 * kPi / kSectors))) % kSectors;
+    return (std::uint64_t(std::uint32_t(s.step)) << 37) | (std::uint64_t(s.at_goal) << 36) |
+           (std::uint64_t(std::uint32_t(s.cell.ix) & 0xFFFF) << 20) |
+           (std::uint64_t(std::uint32_t(s.cell.iy) & 0xFFFF) << 4) | sector;
+  }
+
+  [[nodiscard]] bool is_goal(const State& s) const { return s.at_goal; }
+
+  [[nodiscard]] double heuristic(const State& s) const {
+    const auto intruders = danger_.at(s.step);
+    const Vec2 dir = heading_unit(s.heading_rad);
+    return kind_ == HeuristicKind::kConservative
+               ? conservative_heuristic(s.cell, dir, goal_, intruders, params_)
+               : aggressive_heuristic(s.cell, dir, goal_, intruders, cells_, params_);
+  }
+
+  // Straight first, then right, then left, as the grid form.
+  template <class Visit>
+  void for_each_successor(const State& s, Visit&& visit) const {
+    if (s.at_goal) return;
+    const Pose pose{s.position_m, s.heading_rad};
+    // Within one move of the waypoint: straight onto it, if the kinematics can turn onto it
+    // within that move.
+    const double to_goal = distance(s.position_m, goal_m_);
+    if (to_goal <= move_m_ &&
+        std::abs(wrap_pi(heading_of(goal_m_ - s.position_m) - s.heading_rad)) <= turn_rad_) {
+      const double elapsed = s.elapsed_s + to_goal / spec_.speed_mps;
+      if (!blocked(s, s.position_m, goal_m_, elapsed)) {
+        visit(State{goal_m_, heading_of(goal_m_ - s.position_m), elapsed, step_of(elapsed), goal_,
+                    true},
+              to_goal / field_.cell_m);
+      }
+    }
+    for (const int turn : {0, 1, -1}) {
+      const double heading = s.heading_rad + turn * turn_rad_;
+      const Vec2 end = fly_tick(pose, spec_, heading, step_s_).pose.position;
+      const Cell cell = field_.cell_of(end);
+      if (!field_.contains(end) || !searchable(s.cell, cell)) continue;
+      const double elapsed = s.elapsed_s + step_s_;
+      // Checked as two chords of the arc (each within 6 cm of it at 22 deg/s).
+      const Vec2 mid = fly_tick(pose, spec_, s.heading_rad + 0.5 * turn * turn_rad_, 0.5 * step_s_)
+                           .pose.position;
+      if (blocked(s, mid, end, elapsed)) continue;
+      visit(State{end, wrap_two_pi(heading), elapsed, s.step + 1, cell, false}, move_cells_);
+    }
+  }
+
+ private:
+  [[nodiscard]] int step_of(double elapsed_s) const { return int(elapsed_s / step_s_ + 0.5); }
+
+  // Whether the move from s through `mid` to `end` (straight when mid is s's own position),
+  // ending at `end_s`, is blocked by the dangerous grids.
+  [[nodiscard]] bool blocked(const State& s, Vec2 mid, Vec2 end, double end_s) const {
+    if (danger_.rule().model == DangerModel::kSwept) {
+      const double mid_s = mid == s.position_m ? s.elapsed_s : 0.5 * (s.elapsed_s + end_s);
+      return danger_.sweep_blocked(s.position_m, s.elapsed_s, mid, mid_s) ||
+             danger_.sweep_blocked(mid, mid_s, end, end_s);
+    }
+    return danger_.move_blocked(s.cell, s.step, field_.cell_of(end), step_of(end_s));
+  }
+
+  // As the grid form: inside the edge margin only the goal, and moves no nearer the edge.
+  [[nodiscard]] bool searchable(Cell from, Cell to) const {
+    if (to == goal_) return true;
+    if (!field_.in_grid(to)) return false;
+    const int depth = edge_depth(to);
+    return depth >= params_.edge_margin_cells || depth >= edge_depth(from);
+  }
+  [[nodiscard]] int edge_depth(Cell c) const {
+    return std::min({c.ix, c.iy, cells_ - 1 - c.ix, cells_ - 1 - c.iy});
+  }
+
+  const Field& field_;
+  const DangerGrid& danger_;
+  Cell goal_;
+  Vec2 goal_m_;
+  double step_s_;
+  UavSpec spec_;
+  double move_m_;
+  double move_cells_;
+  double turn_rad_;
+  HeuristicKind kind_;
+  const AstarParams& params_;
+  int cells_;
+};
+
 int nearest_heading_index(double heading_rad) {
   return int(std::lround(wrap_two_pi(heading_rad) / (kPi / 4.0))) % kHeadings;
 }
@@ -165,6 +303,19 @@ int nearest_heading_index(double heading_rad) {
 struct AstarScratch {
   SearchWorkspace<SpaceTimeState> search;
 };
+struct FlyableScratch {
+  SearchWorkspace<FlownState> search;
+};
+
+// The dangerous grids' cells of the steps a plan reaches, for the trace.
+template <class State>
+CellsByStep explained(const DangerGrid& danger, const std::vector<State>& path, int steps) {
+  CellsByStep out;
+  if (steps <= 0 || path.empty()) return out;
+  const int last_step = std::min(path.back().step, steps - 1);
+  for (int k = 0; k <= last_step; ++k) out.add_step(danger.blocked_cells(k));
+  return out;
+}
 
 }  // namespace
 
@@ -176,6 +327,7 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const DangerRule rule{DangerModel(params_.danger_model), params_.danger_radius_cells,
                         params_.danger_clearance_m};
   const DangerGrid danger(field, request.intruders, request.step_s, rule);
+  if (params_.motion == 1) return plan_flyable(request, danger);
   const SpaceTimeGrid space(field, danger, request.goal_m, request.step_s, request.spec.speed_mps,
                             kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
@@ -194,12 +346,24 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
     result.path_m.push_back(field.center_of(search.path[i].cell));
   }
   if (result.status == PlanStatus::kPlanned) result.path_m.push_back(request.goal_m);
-  if (request.explain_steps > 0 && !search.path.empty()) {
-    const int last_step = std::min(search.path.back().step, request.explain_steps - 1);
-    for (int k = 0; k <= last_step; ++k) {
-      result.dangerous_cells_by_step.add_step(danger.blocked_cells(k));
-    }
+  result.dangerous_cells_by_step = explained(danger, search.path, request.explain_steps);
+  return result;
+}
+
+PlanResult AstarPlanner::plan_flyable(const PlanRequest& request, const DangerGrid& danger) const {
+  const FlyableSpace space(*request.field, danger, request.goal_m, request.step_s, request.spec,
+                           kind_, params_);
+  const auto search =
+      best_first_search(space, space.start(request.own), std::size_t(params_.node_budget),
+                        thread_scratch<FlyableScratch>().search);
+  PlanResult result;
+  result.nodes_expanded = search.nodes_expanded;
+  result.status = to_plan_status(search.outcome);
+  // The poses flown to, one a decision step; a found path's last is the waypoint itself.
+  for (std::size_t i = 1; i < search.path.size(); ++i) {
+    result.path_m.push_back(search.path[i].position_m);
   }
+  result.dangerous_cells_by_step = explained(danger, search.path, request.explain_steps);
   return result;
 }
 

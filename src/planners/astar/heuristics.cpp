@@ -5,7 +5,7 @@
 
 namespace uavca {
 
-double conservative_heuristic(Cell node, int heading_index, Cell goal,
+double conservative_heuristic(Cell node, Vec2 dir, Cell goal,
                               std::span<const IntruderAtStep> intruders,
                               const AstarParams& params) {
   const double goal_cells = manhattan_cells(node, goal);
@@ -13,7 +13,7 @@ double conservative_heuristic(Cell node, int heading_index, Cell goal,
   const double goal_term = params.alpha * goal_cells;
   double h = 0.0;
   for (const auto& intruder : intruders) {
-    const double gain = awareness_gain(node, heading_index, intruder, params);
+    const double gain = awareness_gain(node, dir, intruder, params);
     const double proximity =
         std::max(0.0, params.lambda_cells - manhattan_cells(intruder.cell, node));
     h += gain * (goal_term + params.beta * proximity);
@@ -21,15 +21,13 @@ double conservative_heuristic(Cell node, int heading_index, Cell goal,
   return h;
 }
 
-double aggressive_heuristic(Cell node, int heading_index, Cell goal,
+double aggressive_heuristic(Cell node, Vec2 dir, Cell goal,
                             std::span<const IntruderAtStep> intruders, int field_cells,
                             const AstarParams& params) {
   const double goal_cells = manhattan_cells(node, goal);
   if (intruders.empty()) return params.aggressive_weight * goal_cells;
   double spread = 0.0;
   double tie_break = 0.0;
-  const Cell off = heading_offset(heading_index);
-  const Vec2 dir{double(off.ix), double(off.iy)};
   for (const auto& intruder : intruders) {
     spread += std::min<double>(manhattan_cells(intruder.cell, node), params.aggressive_reach_cells);
     const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};

@@ -23,20 +23,25 @@ namespace uavca {
   return std::abs(a.ix - b.ix) + std::abs(a.iy - b.iy);
 }
 
-// The intruder-awareness sign tests of 3.2.1 turned into the factor on alpha_i and beta_i:
+// The direction of a move along heading `heading_index` of the grid, as a vector (not unit:
+// only the signs of products with it count).
+[[nodiscard]] inline Vec2 heading_direction(int heading_index) {
+  const Cell off = heading_offset(heading_index);
+  return {double(off.ix), double(off.iy)};
+}
+
+// The intruder-awareness sign tests of 3.2.1 turned into the factor on alpha_i and beta_i, for a
+// move in direction `dir` into `node`:
 // - the node lies ahead of the intruder (relative position times its velocity is negative,
 //   "the UAV is in front of the intruder") and the move heads toward it: approach_gain;
 // - ahead of it and heading away: retreat_gain;
 // - behind it (the intruder moves away from the node): behind_gain;
-// - ahead of it with the intruder on the move's right (crossing in front, a left turn in a
-//   head-on): times right_of_way_gain, the rules of the air.
+// - ahead of it with the intruder on the move's right (crossing in front of it, a left turn in
+//   a head-on): times right_of_way_gain, the rules of the air.
 // Inline: it runs for every intruder of every node a search generates.
-[[nodiscard]] inline double awareness_gain(Cell node, int heading_index,
-                                           const IntruderAtStep& intruder,
+[[nodiscard]] inline double awareness_gain(Cell node, Vec2 dir, const IntruderAtStep& intruder,
                                            const AstarParams& params) {
-  const Cell off = heading_offset(heading_index);
   const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
-  const Vec2 dir{double(off.ix), double(off.iy)};
   // Per-axis products of relative position and the intruder's velocity, summed: negative when
   // the intruder closes on the node.
   const bool node_ahead_of_intruder = dot(rel, intruder.velocity_mps) < 0.0;
@@ -45,14 +50,24 @@ namespace uavca {
   if (cross(dir, rel) < 0.0) gain *= params.right_of_way_gain;
   return gain;
 }
+[[nodiscard]] inline double awareness_gain(Cell node, int heading_index,
+                                           const IntruderAtStep& intruder,
+                                           const AstarParams& params) {
+  return awareness_gain(node, heading_direction(heading_index), intruder, params);
+}
 
 // Eq. 3.4: H = sum_i [ alpha_i (|X0-Xg| + |Y0-Yg|) + beta_i (lambda - (|Xi-X0| + |Yi-Y0|)) ],
 // alpha_i = alpha * gain_i, beta_i = beta * gain_i. The proximity term is floored at zero, so
 // an intruder beyond lambda adds nothing (rather than rewarding distance without bound). With
 // no intruder, H is the Manhattan distance.
-[[nodiscard]] double conservative_heuristic(Cell node, int heading_index, Cell goal,
+[[nodiscard]] double conservative_heuristic(Cell node, Vec2 dir, Cell goal,
                                             std::span<const IntruderAtStep> intruders,
                                             const AstarParams& params);
+[[nodiscard]] inline double conservative_heuristic(Cell node, int heading_index, Cell goal,
+                                                   std::span<const IntruderAtStep> intruders,
+                                                   const AstarParams& params) {
+  return conservative_heuristic(node, heading_direction(heading_index), goal, intruders, params);
+}
 
 // Eq. 3.5 as SPEC 4 corrects it (the printed form puts the goal distance inside the negated
 // sum, which would reward moving away from the goal):
@@ -60,8 +75,14 @@ namespace uavca {
 // cells, w = aggressive_weight (the weight of H against G), k = aggressive_k; plus
 // aggressive_tie_break for each intruder the node is ahead of with it on the move's right. Each
 // distance in the sum is capped at aggressive_reach_cells (see AstarParams).
-[[nodiscard]] double aggressive_heuristic(Cell node, int heading_index, Cell goal,
+[[nodiscard]] double aggressive_heuristic(Cell node, Vec2 dir, Cell goal,
                                           std::span<const IntruderAtStep> intruders,
                                           int field_cells, const AstarParams& params);
+[[nodiscard]] inline double aggressive_heuristic(Cell node, int heading_index, Cell goal,
+                                                 std::span<const IntruderAtStep> intruders,
+                                                 int field_cells, const AstarParams& params) {
+  return aggressive_heuristic(node, heading_direction(heading_index), goal, intruders, field_cells,
+                              params);
+}
 
 }  // namespace uavca
