@@ -88,6 +88,10 @@ void expect_grid_moves(const PlanRequest& r, const std::vector<Visit>& v) {
   }
 }
 
+// The thesis's cell rule as its definition reads: no visit in an intruder's predicted cell at
+// its step, no swap. This restates the rule, so it cannot catch what the rule itself misses
+// (pass-throughs between steps): HandBuiltEncountersKeepTheClearanceInBothSweptForms checks the
+// same encounters by distance instead.
 void expect_avoids(const PlanRequest& r, const std::vector<Visit>& v, int radius_cells = 0) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     for (const Track& t : r.intruders) {
@@ -346,6 +350,34 @@ bool escapable(const Encounter& s, double clear_m, int horizon_steps) {
     return false;
   };
   return search(search, Pose{s.own_m, s.heading_rad}, 0);
+}
+
+// The hand-built encounters above (head-on, crossing, a stationary intruder on the path), planned
+// with the swept rule in both forms of moves: each plan, flown as timed, keeps the clearance
+// from the prediction, measured by sampling (the oracle shares no algebra with the rule).
+TEST_P(AstarBothHeuristics, HandBuiltEncountersKeepTheClearanceInBothSweptForms) {
+  const Encounter encounters[] = {
+      {{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {-5.0, 0.0}}}},
+      {{102.5, 252.5}, 0.5 * kPi, {352.5, 252.5}, {{{252.5, 102.5}, {0.0, 5.0}}}},
+      {{102.5, 252.5}, 0.5 * kPi, {302.5, 252.5}, {{{202.5, 252.5}, {0.0, 0.0}}}},
+      // Off the cell centres, and crossing at an angle.
+      {{101.0, 248.7}, 1.3, {330.0, 290.0}, {{{250.0, 120.0}, {-1.5, 4.77}}}},
+  };
+  for (const int motion : {0, 1}) {
+    AstarParams params = ample_budget();
+    params.danger_model = int(DangerModel::kSwept);
+    params.motion = motion;
+    AstarPlanner planner(GetParam(), params);
+    for (std::size_t e = 0; e < std::size(encounters); ++e) {
+      const PlanRequest r = request_of(encounters[e]);
+      const PlanResult plan = planner.plan(r);
+      ASSERT_EQ(plan.status, PlanStatus::kPlanned) << "motion " << motion << ", encounter " << e;
+      EXPECT_EQ(plan.path_m.back(), encounters[e].goal_m);
+      EXPECT_GE(least_distance_along(r, plan, encounters[e].intruders[0]),
+                params.danger_clearance_m - 0.1)
+          << "motion " << motion << ", encounter " << e;
+    }
+  }
 }
 
 // The flyable form on the same kind of draw: each plan starts where the UAV is, turns no faster

@@ -139,13 +139,26 @@ TEST(SimulateProperties, SameScenarioTwiceGivesIdenticalMetricsForEveryPlanner) 
 }
 
 TEST(SimulateProperties, TheNUavRunSharesItsUavsWithTheLargest) {
-  // Nesting reaches the simulator: a 2-UAV run starts the same UAVs as the 16-UAV run.
+  // Nesting reaches the simulator: the 4-UAV run flies the 16-UAV run's first four UAVs. With
+  // no avoidance each flies its mission whatever the others do, so a UAV that completes its
+  // mission in both runs flies the same distance in the same time in both.
   const Scenario big = generated(16, 500.0, 4);
-  const Scenario small = generated(2, 500.0, 4);
-  const RunMetrics m = run(small, "none").metrics;
-  ASSERT_EQ(m.uavs.size(), 2u);
-  EXPECT_EQ(m.uavs[0].id, big.uavs[0].id);
-  EXPECT_EQ(m.uavs[1].straight_length_m, big.uavs[1].straight_length_m());
+  const Scenario small = generated(4, 500.0, 4);
+  const RunMetrics m_big = run(big, "none").metrics;
+  const RunMetrics m_small = run(small, "none").metrics;
+  ASSERT_EQ(m_small.uavs.size(), 4u);
+  int compared = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const UavOutcome& a = m_small.uavs[i];
+    const UavOutcome& b = m_big.uavs[i];
+    EXPECT_EQ(a.straight_length_m, b.straight_length_m) << i;
+    if (!a.completed || !b.completed) continue;
+    ++compared;
+    EXPECT_EQ(a.distance_flown_m, b.distance_flown_m) << i;
+    EXPECT_EQ(a.completion_time_s, b.completion_time_s) << i;
+    EXPECT_EQ(a.waypoint_passes.size(), b.waypoint_passes.size()) << i;
+  }
+  EXPECT_GE(compared, 2);
 }
 
 }  // namespace

@@ -3,8 +3,10 @@
 // field, and an independent recount of crashes and conflicts from the flown trace.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "sim/test_support.hpp"
 #include "world/generator.hpp"
@@ -77,11 +79,34 @@ inline void check_trace(const Scenario& s, const Preset& preset, const RunOutput
     }
   }
   EXPECT_EQ(conflicts, out.metrics.conflicts);
+  // A UAV ends crashed exactly when, over its last tick, another UAV in the air came within the
+  // crash distance of it: measured here along the two chords, 50 points a tick (a UAV moves
+  // 1 cm between them), under the distance rule; the crashed flag must say the same.
   int crashed = 0;
   for (std::size_t i = 0; i < t.samples.size(); ++i) {
-    const bool ends_crashed = t.samples[i].back().phase == UavPhase::kCrashed;
+    const auto& own = t.samples[i];
+    const bool ends_crashed = own.back().phase == UavPhase::kCrashed;
     EXPECT_EQ(ends_crashed, out.metrics.uavs[i].crashed) << s.uavs[i].id;
     crashed += ends_crashed;
+    if (preset.sim.crash() != CrashRule::kDistance || own.size() < 2) continue;
+    const std::size_t k = own.size() - 1;
+    double closest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < t.samples.size(); ++j) {
+      const auto& other = t.samples[j];
+      if (j == i || other.size() <= k || !airborne_at(other, k - 1)) continue;
+      for (int q = 0; q <= 50; ++q) {
+        const double f = q / 50.0;
+        const Vec2 a = own[k - 1].position_m + (own[k].position_m - own[k - 1].position_m) * f;
+        const Vec2 b =
+            other[k - 1].position_m + (other[k].position_m - other[k - 1].position_m) * f;
+        closest = std::min(closest, distance(a, b));
+      }
+    }
+    if (ends_crashed) {
+      EXPECT_LT(closest, preset.sim.crash_distance_m + 0.01) << s.uavs[i].id << " crashed alone";
+    } else if (own.back().phase == UavPhase::kDone) {
+      EXPECT_GT(closest, preset.sim.crash_distance_m - 0.01) << s.uavs[i].id << " flew through";
+    }
   }
   EXPECT_EQ(crashed, out.metrics.crashed_uavs);
 }
