@@ -71,7 +71,10 @@ uavca_test(uavca_sim_test
           sim/comparison_acceptance_test.cpp sim/intent_acceptance_test.cpp
           sim/auburn_preset_test.cpp sim/tick_pairs_test.cpp
           sim/parallel_planning_test.cpp sim/autopilot_test.cpp sim/flown_plan_test.cpp
+          sim/straight_intruders_test.cpp
   DEPS uavca::sim uavca::planners uavca::study uavca::io)
+# The random-encounter properties fly fewer draws where everything runs slower.
+target_compile_definitions(uavca_sim_test PRIVATE UAVCA_TEST_SLOWDOWN=${uavca_slowdown})
 
 uavca_test(uavca_io_test
   SOURCES io/scenario_json_test.cpp io/result_json_test.cpp io/trace_json_test.cpp io/course_file_test.cpp io/qgc_wpl_test.cpp io/kml_test.cpp
