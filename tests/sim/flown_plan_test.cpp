@@ -17,27 +17,15 @@
 #include "planners/astar/astar_planner.hpp"
 #include "sim/autopilot.hpp"
 #include "sim/sim_params.hpp"
+#include "support/segment_distance.hpp"
 #include "support/thesis_field.hpp"
 
 namespace uavca {
 namespace {
 
+using testing_support::polyline_distance;
+
 using testing_support::kThesisField;
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = norm2(ab);
-  const double f = len2 > 0.0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + ab * f);
-}
-
-double polyline_distance(Vec2 p, const std::vector<Vec2>& line) {
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 1; i < line.size(); ++i) {
-    least = std::min(least, segment_distance(p, line[i - 1], line[i]));
-  }
-  return least;
-}
 
 // The farthest the UAV strays from its plan while flying it, over random plans with intruders
 // on its way: it flies the plan by pursuit until within the acceptance radius of the plan's end.

@@ -20,6 +20,7 @@
 #include "planners/astar/astar_params.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
+#include "support/segment_distance.hpp"
 #include "world/kinematics.hpp"
 
 #ifndef UAVCA_TEST_SLOWDOWN
@@ -28,6 +29,8 @@
 
 namespace uavca {
 namespace {
+
+using testing_support::polyline_distance;
 
 const Field kCrossing{500.0, 5.0};
 
@@ -108,13 +111,6 @@ bool escapable(const Scenario& s, double clear_m, int steps) {
   return search(search, Pose{own.start, own.initial_heading_rad()}, 0);
 }
 
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double len2 = norm2(ab);
-  const double f = len2 > 0.0 ? std::clamp(dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return distance(p, a + ab * f);
-}
-
 class StraightIntruders : public testing::TestWithParam<std::string> {};
 
 TEST_P(StraightIntruders, TheFlownTrackKeepsClearWheneverThePlansWerePlanned) {
@@ -167,11 +163,7 @@ TEST_P(StraightIntruders, TheFlownTrackKeepsClearWheneverThePlansWerePlanned) {
         if (q.time_s < plans[p].time_s || q.time_s > until) continue;
         if (q.phase != UavPhase::kAvoiding) break;
         if (distance(q.position_m, line.back()) <= preset.sim.acceptance_radius_m) break;
-        double off = std::numeric_limits<double>::infinity();
-        for (std::size_t k = 1; k < line.size(); ++k) {
-          off = std::min(off, segment_distance(q.position_m, line[k - 1], line[k]));
-        }
-        worst_straying_m = std::max(worst_straying_m, off);
+        worst_straying_m = std::max(worst_straying_m, polyline_distance(q.position_m, line));
       }
     }
     if (own.fallbacks == 0) {
