@@ -14,6 +14,7 @@
 #include "core/angle.hpp"
 #include "core/rng.hpp"
 #include "planners/astar/danger_grid.hpp"
+#include "support/escape_check.hpp"
 #include "support/sampled_distance.hpp"
 #include "support/thesis_field.hpp"
 #include "world/field.hpp"
@@ -322,36 +323,6 @@ TEST_P(AstarBothHeuristics, SweptPlansKeepTheClearanceFromEveryPrediction) {
   EXPECT_GT(cell_passes_closer, 0);
 }
 
-// Whether some sequence of one-second moves the UAV can fly (straight, or turning either way at
-// its full rate: world/kinematics.hpp) keeps it `clear_m` from every intruder, sampled every
-// 0.1 s, for `horizon_steps` seconds: a brute-force search that shares nothing with the planner.
-bool escapable(const Encounter& s, double clear_m, int horizon_steps) {
-  const UavSpec spec;
-  const auto clear_until = [&](const Pose& from, double t0, double command) -> std::optional<Pose> {
-    Pose p = from;
-    for (int k = 1; k <= 10; ++k) {
-      p = fly_tick(p, spec, command, 0.1).pose;
-      for (const Track& t : s.intruders) {
-        if (distance(p.position, t.position_m + t.velocity_mps * (t0 + 0.1 * k)) < clear_m) {
-          return std::nullopt;
-        }
-      }
-    }
-    return p;
-  };
-  const auto search = [&](const auto& self, const Pose& p, int step) -> bool {
-    if (step == horizon_steps) return true;
-    for (const int turn : {0, 1, -1}) {
-      const auto next = clear_until(p, step, p.heading_rad + turn * spec.max_turn_rate_rad_s);
-      if (next && kThesisField.contains(next->position) && self(self, *next, step + 1)) {
-        return true;
-      }
-    }
-    return false;
-  };
-  return search(search, Pose{s.own_m, s.heading_rad}, 0);
-}
-
 // The hand-built encounters above (head-on, crossing, a stationary intruder on the path), planned
 // with the swept rule in both forms of moves: each plan, flown as timed, keeps the clearance
 // from the prediction, measured by sampling (the oracle shares no algebra with the rule).
@@ -403,7 +374,8 @@ TEST_P(AstarBothHeuristics, FlyablePlansTurnAsTheUavCanAndKeepTheClearance) {
     const Encounter s = random_encounter(rng, flyable.danger_clearance_m + 1.0);
     const PlanRequest r = request_of(s);
     const PlanResult plan = planner.plan(r);
-    const bool escape = escapable(s, flyable.danger_clearance_m, 10);
+    const bool escape = testing_support::escapable({s.own_m, s.heading_rad}, UavSpec{}, s.intruders,
+                                                   kThesisField, flyable.danger_clearance_m, 10);
     escapable_draws += escape;
     if (plan.status == PlanStatus::kPlanned) {
       ++planned;

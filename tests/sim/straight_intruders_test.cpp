@@ -20,6 +20,7 @@
 #include "planners/astar/astar_params.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
+#include "support/escape_check.hpp"
 #include "support/segment_distance.hpp"
 #include "world/kinematics.hpp"
 
@@ -80,7 +81,7 @@ double chord_least_distance(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
 }
 
 // Whether the own UAV can keep `clear_m` from every intruder (flying straight on from its start,
-// at its speed, toward its waypoint) for `steps` seconds by some sequence of one-second moves.
+// at its speed, toward its waypoint) for `steps` seconds by some sequence of flyable moves.
 bool escapable(const Scenario& s, double clear_m, int steps) {
   const UavMission& own = s.uavs[0];
   std::vector<Track> intruders;
@@ -88,27 +89,8 @@ bool escapable(const Scenario& s, double clear_m, int steps) {
     const UavMission& m = s.uavs[i];
     intruders.push_back({m.start, heading_unit(m.initial_heading_rad()) * m.spec.speed_mps});
   }
-  const auto flown = [&](const Pose& from, double t0, double command) -> std::optional<Pose> {
-    Pose p = from;
-    for (int k = 1; k <= 10; ++k) {
-      p = fly_tick(p, own.spec, command, 0.1).pose;
-      for (const Track& t : intruders) {
-        if (distance(p.position, t.position_m + t.velocity_mps * (t0 + 0.1 * k)) < clear_m) {
-          return std::nullopt;
-        }
-      }
-    }
-    return p;
-  };
-  const auto search = [&](const auto& self, const Pose& p, int step) -> bool {
-    if (step == steps) return true;
-    for (const int turn : {0, 1, -1}) {
-      const auto next = flown(p, step, p.heading_rad + turn * own.spec.max_turn_rate_rad_s);
-      if (next && self(self, *next, step + 1)) return true;
-    }
-    return false;
-  };
-  return search(search, Pose{own.start, own.initial_heading_rad()}, 0);
+  return testing_support::escapable({own.start, own.initial_heading_rad()}, own.spec, intruders,
+                                    s.field, clear_m, steps);
 }
 
 class StraightIntruders : public testing::TestWithParam<std::string> {};

@@ -63,6 +63,31 @@ namespace {
 
 constexpr int kHeadings = 8;
 
+// Which cells a search may enter: inside the edge margin only the goal, and moves that come no
+// nearer the edge (a UAV already in the margin must be able to leave it, never to go deeper).
+class EdgeMargin {
+ public:
+  EdgeMargin(const Field& field, Cell goal, int margin_cells)
+      : field_(field), goal_(goal), margin_(margin_cells), cells_(field.cells_per_side()) {}
+
+  [[nodiscard]] bool searchable(Cell from, Cell to) const {
+    if (to == goal_) return true;
+    if (!field_.in_grid(to)) return false;
+    const int depth = edge_depth(to);
+    return depth >= margin_ || depth >= edge_depth(from);
+  }
+
+ private:
+  [[nodiscard]] int edge_depth(Cell c) const {
+    return std::min({c.ix, c.iy, cells_ - 1 - c.ix, cells_ - 1 - c.iy});
+  }
+
+  const Field& field_;
+  Cell goal_;
+  int margin_;
+  int cells_;
+};
+
 // A node of the search: a cell, the heading it was entered with, and the time since the plan
 // began (continuous: a diagonal move takes sqrt 2 times a straight one at constant speed).
 struct SpaceTimeState {
@@ -89,7 +114,8 @@ class SpaceTimeGrid {
         speed_mps_(speed_mps),
         kind_(kind),
         params_(params),
-        cells_(field.cells_per_side()) {}
+        cells_(field.cells_per_side()),
+        edges_(field, goal_, params.edge_margin_cells) {}
 
   // Time step used for the dangerous grids and the closed list (SPEC 4).
   [[nodiscard]] int step_of(double elapsed_s) const { return int(elapsed_s / step_s_ + 0.5); }
@@ -101,18 +127,6 @@ class SpaceTimeGrid {
   }
 
   [[nodiscard]] bool is_goal(const State& s) const { return s.cell == goal_; }
-
-  // Inside the edge margin only the goal, and moves that come no nearer the edge (a UAV
-  // already in the margin must be able to leave it, never to go deeper).
-  [[nodiscard]] bool searchable(Cell from, Cell to) const {
-    if (to == goal_) return true;
-    if (!field_.in_grid(to)) return false;
-    const int depth = edge_depth(to);
-    return depth >= params_.edge_margin_cells || depth >= edge_depth(from);
-  }
-  [[nodiscard]] int edge_depth(Cell c) const {
-    return std::min({c.ix, c.iy, cells_ - 1 - c.ix, cells_ - 1 - c.iy});
-  }
 
   [[nodiscard]] double heuristic(const State& s) const {
     const auto intruders = danger_.at(s.step);
@@ -130,7 +144,7 @@ class SpaceTimeGrid {
       const int heading = (s.heading + turn + kHeadings) % kHeadings;
       const Cell off = heading_offset(heading);
       const Cell next{s.cell.ix + off.ix, s.cell.iy + off.iy};
-      if (!searchable(s.cell, next)) continue;
+      if (!edges_.searchable(s.cell, next)) continue;
       const double length_cells = (off.ix != 0 && off.iy != 0) ? std::numbers::sqrt2 : 1.0;
       if (danger_.rule().model == DangerModel::kSwept) {
         // The move as flown: from where the UAV is to the next cell's centre (or the waypoint),
@@ -158,6 +172,7 @@ class SpaceTimeGrid {
   HeuristicKind kind_;
   const AstarParams& params_;
   int cells_;
+  EdgeMargin edges_;
 };
 
 // The flyable form's node: where the UAV is and how it heads, exactly as its kinematics fly
@@ -196,7 +211,8 @@ class FlyableSpace {
         turn_rad_(spec.max_turn_rate_rad_s * step_s),
         kind_(kind),
         params_(params),
-        cells_(field.cells_per_side()) {}
+        cells_(field.cells_per_side()),
+        edges_(field, goal_, params.edge_margin_cells) {}
 
   [[nodiscard]] State start(const Pose& own) const {
     return {own.position,
@@ -246,7 +262,7 @@ class FlyableSpace {
       const double heading = s.heading_rad + turn * turn_rad_;
       const Vec2 end = fly_tick(pose, spec_, heading, step_s_).pose.position;
       const Cell cell = field_.cell_of(end);
-      if (!field_.contains(end) || !searchable(s.cell, cell)) continue;
+      if (!field_.contains(end) || !edges_.searchable(s.cell, cell)) continue;
       const double elapsed = s.elapsed_s + step_s_;
       // Checked as two chords of the arc (each within 6 cm of it at 22 deg/s).
       const Vec2 mid = fly_tick(pose, spec_, s.heading_rad + 0.5 * turn * turn_rad_, 0.5 * step_s_)
@@ -270,17 +286,6 @@ class FlyableSpace {
     return danger_.move_blocked(s.cell, s.step, field_.cell_of(end), step_of(end_s));
   }
 
-  // As the grid form: inside the edge margin only the goal, and moves no nearer the edge.
-  [[nodiscard]] bool searchable(Cell from, Cell to) const {
-    if (to == goal_) return true;
-    if (!field_.in_grid(to)) return false;
-    const int depth = edge_depth(to);
-    return depth >= params_.edge_margin_cells || depth >= edge_depth(from);
-  }
-  [[nodiscard]] int edge_depth(Cell c) const {
-    return std::min({c.ix, c.iy, cells_ - 1 - c.ix, cells_ - 1 - c.iy});
-  }
-
   const Field& field_;
   const DangerGrid& danger_;
   Cell goal_;
@@ -293,6 +298,7 @@ class FlyableSpace {
   HeuristicKind kind_;
   const AstarParams& params_;
   int cells_;
+  EdgeMargin edges_;
 };
 
 int nearest_heading_index(double heading_rad) {
