@@ -50,9 +50,6 @@ struct Flight {
   bool cooperative = true;
   int steps_since_plan = std::numeric_limits<int>::max() / 2;
   Cell cell_at_last_step;
-  // How far short of its last waypoint the UAV was when it counted as reached (within the
-  // acceptance radius): added back for the deviation ratio, so straight flight scores 1.
-  double short_of_last_m = 0.0;
   UavOutcome outcome;
 
   [[nodiscard]] bool avoiding() const { return hold.active(); }
@@ -451,7 +448,6 @@ class Run {
       f.airborne = false;
       f.outcome.completed = true;
       f.outcome.completion_time_s = end;
-      f.short_of_last_m = f.outcome.waypoint_passes.back().miss_m;
     }
   }
 
@@ -516,7 +512,10 @@ class Run {
         ++metrics_.missions_completed;
         time_sum += *o.completion_time_s;
         if (o.straight_length_m > 0.0) {
-          o.deviation_ratio = (o.distance_flown_m + f.short_of_last_m) / o.straight_length_m;
+          // What it was short of its last waypoint on reaching it is added back, so that
+          // straight flight scores 1.
+          const double short_of_last_m = o.waypoint_passes.back().miss_m;
+          o.deviation_ratio = (o.distance_flown_m + short_of_last_m) / o.straight_length_m;
           ratio_sum += *o.deviation_ratio;
           metrics_.deviation_ratio_max =
               std::max(metrics_.deviation_ratio_max.value_or(0.0), *o.deviation_ratio);

@@ -9,6 +9,8 @@
 namespace uavca {
 
 enum class HeuristicKind { kConservative, kAggressive };
+// The `motion` parameter's forms, in its order.
+enum class Motion { kGrid, kFlyable };
 
 struct AstarParams {
   // Conservative heuristic, Eq. 3.4.

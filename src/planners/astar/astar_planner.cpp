@@ -63,6 +63,9 @@ namespace {
 
 constexpr int kHeadings = 8;
 
+// The time step of a moment of the plan, for the dangerous grids and the closed list (SPEC 4).
+int time_step(double elapsed_s, double step_s) { return int(elapsed_s / step_s + 0.5); }
+
 // Which cells a search may enter: inside the edge margin only the goal, and moves that come no
 // nearer the edge (a UAV already in the margin must be able to leave it, never to go deeper).
 class EdgeMargin {
@@ -117,8 +120,7 @@ class SpaceTimeGrid {
         cells_(field.cells_per_side()),
         edges_(field, goal_, params.edge_margin_cells) {}
 
-  // Time step used for the dangerous grids and the closed list (SPEC 4).
-  [[nodiscard]] int step_of(double elapsed_s) const { return int(elapsed_s / step_s_ + 0.5); }
+  [[nodiscard]] int step_of(double elapsed_s) const { return time_step(elapsed_s, step_s_); }
 
   [[nodiscard]] std::uint64_t key(const State& s) const {
     return (std::uint64_t(std::uint32_t(s.step)) << 35) |
@@ -252,7 +254,7 @@ class FlyableSpace {
     if (to_goal <= move_m_ &&
         std::abs(wrap_pi(heading_of(goal_m_ - s.position_m) - s.heading_rad)) <= turn_rad_) {
       const double elapsed = s.elapsed_s + to_goal / spec_.speed_mps;
-      if (!blocked(s, s.position_m, goal_m_, elapsed)) {
+      if (!blocked(s, (s.position_m + goal_m_) * 0.5, goal_m_, elapsed)) {
         visit(State{goal_m_, heading_of(goal_m_ - s.position_m), elapsed, step_of(elapsed), goal_,
                     true},
               to_goal / field_.cell_m);
@@ -273,13 +275,13 @@ class FlyableSpace {
   }
 
  private:
-  [[nodiscard]] int step_of(double elapsed_s) const { return int(elapsed_s / step_s_ + 0.5); }
+  [[nodiscard]] int step_of(double elapsed_s) const { return time_step(elapsed_s, step_s_); }
 
-  // Whether the move from s through `mid` to `end` (straight when mid is s's own position),
-  // ending at `end_s`, is blocked by the dangerous grids.
+  // Whether the move from s through `mid` (flown halfway through it) to `end`, ending at
+  // `end_s`, is blocked by the dangerous grids.
   [[nodiscard]] bool blocked(const State& s, Vec2 mid, Vec2 end, double end_s) const {
     if (danger_.rule().model == DangerModel::kSwept) {
-      const double mid_s = mid == s.position_m ? s.elapsed_s : 0.5 * (s.elapsed_s + end_s);
+      const double mid_s = 0.5 * (s.elapsed_s + end_s);
       return danger_.sweep_blocked(s.position_m, s.elapsed_s, mid, mid_s) ||
              danger_.sweep_blocked(mid, mid_s, end, end_s);
     }
@@ -333,7 +335,7 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const DangerRule rule{DangerModel(params_.danger_model), params_.danger_radius_cells,
                         params_.danger_clearance_m};
   const DangerGrid danger(field, request.intruders, request.step_s, rule);
-  if (params_.motion == 1) return plan_flyable(request, danger);
+  if (Motion(params_.motion) == Motion::kFlyable) return plan_flyable(request, danger);
   const SpaceTimeGrid space(field, danger, request.goal_m, request.step_s, request.spec.speed_mps,
                             kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
