@@ -27,7 +27,7 @@ uavca_module(planner_sipp SOURCES planners/sipp/moving_obstacle.cpp planners/sip
              planners/sipp/sipp_plan_path.cpp planners/sipp/sipp_planner.cpp DEPS uavca::plan)
 uavca_module(planner_cooperative SOURCES planners/cooperative/cooperative_planner.cpp
              DEPS uavca::planner_sipp)
-uavca_module(planner_astar SOURCES planners/astar/danger_grid.cpp planners/astar/heuristics.cpp
+uavca_module(planner_astar SOURCES planners/astar/danger_grid.cpp planners/astar/heuristics.cpp planners/astar/right_of_way.cpp
              planners/astar/astar_planner.cpp planners/astar/adaptive_planner.cpp DEPS uavca::plan)
 uavca_module(planners SOURCES planners/registry.cpp
              DEPS uavca::planner_none uavca::planner_astar uavca::planner_dsas

@@ -47,7 +47,7 @@ uavca_test(uavca_detect_test
   DEPS uavca::detect)
 
 uavca_test(uavca_planners_test
-  SOURCES planners/heuristics_test.cpp planners/danger_grid_test.cpp planners/astar_planner_test.cpp
+  SOURCES planners/heuristics_test.cpp planners/right_of_way_test.cpp planners/danger_grid_test.cpp planners/astar_planner_test.cpp
           planners/registry_test.cpp planners/adaptive_planner_test.cpp
   DEPS uavca::planners)
 
@@ -71,7 +71,7 @@ uavca_test(uavca_sim_test
           sim/comparison_acceptance_test.cpp sim/intent_acceptance_test.cpp
           sim/auburn_preset_test.cpp sim/tick_pairs_test.cpp
           sim/parallel_planning_test.cpp sim/autopilot_test.cpp sim/flown_plan_test.cpp
-          sim/straight_intruders_test.cpp
+          sim/straight_intruders_test.cpp sim/rules_of_the_air_test.cpp
   DEPS uavca::sim uavca::planners uavca::study uavca::io)
 # The random-encounter properties fly fewer draws where everything runs slower.
 target_compile_definitions(uavca_sim_test PRIVATE UAVCA_TEST_SLOWDOWN=${uavca_slowdown})

@@ -215,6 +215,7 @@ void AvoidanceLink::decide(double now_s) {
   std::vector<Track> tracks;
   std::vector<Vehicle*> owner;  // null for traffic
   std::vector<double> heading;
+  std::vector<std::uint64_t> identity;  // a system id, or an ADS-B address above 2^32
   for (auto& [id, vp] : vehicles_) {
     Vehicle& v = *vp;
     if (!v.position || !v.original || now_s - v.position_s > config_.stale_after_s) continue;
@@ -222,6 +223,7 @@ void AvoidanceLink::decide(double now_s) {
     const Vec2 velocity{p.vy / 100.0, p.vx / 100.0};  // east, north
     tracks.push_back({local({from_deg_e7(p.lat), from_deg_e7(p.lon)}), velocity});
     owner.push_back(&v);
+    identity.push_back(id);
     heading.push_back(p.hdg != 0xFFFF ? deg_to_rad(p.hdg / 100.0)
                                       : std::atan2(velocity.x, velocity.y));
   }
@@ -232,6 +234,7 @@ void AvoidanceLink::decide(double now_s) {
     tracks.push_back(
         {local({from_deg_e7(t.report.lat), from_deg_e7(t.report.lon)}), heading_unit(h) * speed});
     owner.push_back(nullptr);
+    identity.push_back((std::uint64_t(1) << 32) | icao);
     heading.push_back(h);
   }
 
@@ -261,6 +264,7 @@ void AvoidanceLink::decide(double now_s) {
 
   std::vector<Track> intruders;
   std::vector<Intent> intents;
+  std::vector<std::uint64_t> ids;
   for (std::size_t a = 0; a < ours; ++a) {
     Vehicle& v = *owner[a];
     const LocalMission& mission = *v.original;
@@ -284,10 +288,12 @@ void AvoidanceLink::decide(double now_s) {
 
     intruders.clear();
     intents.clear();
+    ids.clear();
     const bool with_paths = v.planner->reads_claimed_paths();
     for (const std::size_t b : in_alert[a]) {
       intruders.push_back(tracks[b]);
       intents.push_back(intent_of(b, with_paths));
+      ids.push_back(identity[b]);
     }
     std::vector<Vec2> later;
     for (std::size_t i = goal + 1; i < mission.size(); ++i) {
@@ -305,6 +311,7 @@ void AvoidanceLink::decide(double now_s) {
     request.acceptance_radius_m = config_.preset.sim.acceptance_radius_m;
     request.intruders = intruders;
     request.intruder_intents = intents;
+    request.intruder_ids = ids;
     if (with_paths) request.own_intent = intent_of(a, true);
     request.traffic_density_per_km2 = density;
     const PlanResult result = v.planner->plan(request);

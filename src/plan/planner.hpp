@@ -4,6 +4,7 @@
 // flies whatever comes back through the UAV's own guidance and kinematics, so no planner can
 // make a UAV do what it cannot fly. An expected failure is a status, never an exception.
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
@@ -36,6 +37,10 @@ struct PlanRequest {
   // known path). A UAV planning later in a decision step sees the intents claimed earlier in
   // it: the intent channel is ordered by priority, the scenario's order.
   std::span<const Intent> intruder_intents;
+  // Who each intruder is, in the order of `intruders`, stable from one request of this UAV to
+  // the next (the scenario's UAV index; on the link a system id or an ADS-B address): a planner
+  // may hold what it decided about an intruder for the encounter. Empty when unknown.
+  std::span<const std::uint64_t> intruder_ids;
   // The UAV's own claim, as the intruders see it (empty unless the planner reads claimed
   // paths): a planner may find it still clear and keep it.
   Intent own_intent;

@@ -190,6 +190,7 @@ class Run {
       for (const std::size_t b : in_alert[a]) {
         r.intruders.push_back(tracks[b]);
         r.intruder_intents.push_back(intent_of(b, with_paths));
+        r.intruder_ids.push_back(airborne[b]);
       }
       PlanRequest& request = r.request;
       request.field = &field;
@@ -217,6 +218,7 @@ class Run {
     std::size_t own = 0;  // into the step's airborne UAVs
     std::vector<Track> intruders;
     std::vector<Intent> intruder_intents;
+    std::vector<std::uint64_t> intruder_ids;
     PlanRequest request;
     std::optional<PlanResult> result;
     double elapsed_ms = 0.0;
@@ -224,6 +226,7 @@ class Run {
     void bind() {
       request.intruders = intruders;
       request.intruder_intents = intruder_intents;
+      request.intruder_ids = intruder_ids;
     }
   };
 

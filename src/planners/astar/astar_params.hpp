@@ -23,6 +23,23 @@ struct AstarParams {
   // Rules of the air (thesis 3.3.3, 4.5): in a converging encounter a node that keeps the
   // intruder on its right (a left turn, crossing ahead) costs more than one keeping it left.
   double right_of_way_gain = 1.5;
+  // The flyable form's rules of the air: a UAV standing on for an intruder treats a heading
+  // more than this left of its start as a left turn (half a move's turn at 22 deg/s).
+  double stand_on_left_rad = 0.19;
+  // Within this of a boundary between the rules' sectors a UAV gives way rather than stand on
+  // (planners/astar/right_of_way.hpp): 10 degrees.
+  double duty_margin_rad = 0.1745;
+  // A cooperative intruder it stands on for gives way with the full clearance from this UAV's
+  // prediction (which holds while it stands on): this UAV keeps only this much from it.
+  double stand_on_clearance_m = 5.0;
+  // A duty is held while the intruder stays in this UAV's requests; one missing from them for
+  // longer than this starts a new encounter.
+  double duty_memory_s = 5.0;
+  // The price of breaking the rules (planners/astar/astar_planner.cpp, rules_cost): a metre
+  // flown the wrong way round an intruder costs as much as this many cells of flight (10: 50 m
+  // of flight), within rules_range_m of it (the whole of the thesis's 500 m field).
+  double rules_cells_per_m = 10.0;
+  double rules_range_m = 1000.0;
   // Aggressive heuristic, Eq. 3.5 as SPEC 4 corrects it: weight of the danger sum against the
   // goal distance ("about 1:1", thesis ch. 5).
   double aggressive_k = 1.0;
@@ -39,6 +56,9 @@ struct AstarParams {
   // reaching the goal. 12 cells = 60 m, twice the conflict distance: "only the minimum
   // requirement of safety" (thesis 3.3.3).
   double aggressive_reach_cells = 12.0;
+  // The flyable form's rules of the air in Eq. 3.5 (see aggressive_heuristic): as much as the
+  // whole reach, so that passing on the wrong side never buys more distance than it costs.
+  double aggressive_right_of_way_cells = 12.0;
   // How the search moves (planners/astar/astar_planner.cpp): 0 = `grid`, the thesis's (from the
   // UAV's cell, 8 headings, one cell a move, a 45 degree turn at most); 1 = `flyable`, from the
   // UAV's own position and heading, each move one decision step of flight, straight or turning

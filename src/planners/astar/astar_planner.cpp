@@ -38,7 +38,9 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
           .real("aggressive_reach_cells", &AstarParams::aggressive_reach_cells, "cells", 0, 1e6,
                 "cap on each intruder's distance in the Eq. 3.5 sum")
           .real("aggressive_tie_break", &AstarParams::aggressive_tie_break, "", 0, 1e6,
-                "added per intruder ahead on the right: breaks mirror-image ties");
+                "added per intruder ahead on the right: breaks mirror-image ties")
+          .real("aggressive_right_of_way_cells", &AstarParams::aggressive_right_of_way_cells,
+                "cells", 0, 1e6, "flyable form: added for passing an intruder on the wrong side");
     }
     p.choice("motion", &AstarParams::motion, {"grid", "flyable"},
              "moves: the thesis's 8-heading cell grid, or decision steps flown at the turn rate")
@@ -48,6 +50,18 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
                  "cell rule: cells this close to an intruder's predicted cell are blocked")
         .real("danger_clearance_m", &AstarParams::danger_clearance_m, "m", 0, 1e4,
               "swept rule: no move comes closer than this to an intruder's predicted position")
+        .real("stand_on_left_rad", &AstarParams::stand_on_left_rad, "rad", 0, 3.15,
+              "flyable form: standing on, a heading this far left of the start is a left turn")
+        .real("duty_margin_rad", &AstarParams::duty_margin_rad, "rad", 0, 1.5,
+              "flyable form: this near a boundary of the rules' sectors, give way")
+        .real("stand_on_clearance_m", &AstarParams::stand_on_clearance_m, "m", 0, 1e4,
+              "flyable form: clearance kept from a cooperative intruder this UAV stands on for")
+        .real("rules_cells_per_m", &AstarParams::rules_cells_per_m, "cells/m", 0, 1e6,
+              "flyable form: cost of each metre flown the wrong way round a give-way intruder")
+        .real("rules_range_m", &AstarParams::rules_range_m, "m", 0, 1e5,
+              "flyable form: the wrong way round an intruder costs only within this range")
+        .real("duty_memory_s", &AstarParams::duty_memory_s, "s", 0, 1e6,
+              "flyable form: a duty is held while its intruder was in a request this recently")
         .integer("edge_margin_cells", &AstarParams::edge_margin_cells, "cells", 0, 1000,
                  "cells this close to the field's edge are not searched (but the goal)")
         .integer("node_budget", &AstarParams::node_budget, "nodes", 1, 100000000,
@@ -201,8 +215,12 @@ class FlyableSpace {
   static constexpr int kSectors = 16;
 
   FlyableSpace(const Field& field, const DangerGrid& danger, Vec2 goal_m, double step_s,
-               const UavSpec& spec, HeuristicKind kind, const AstarParams& params)
-      : field_(field),
+               const UavSpec& spec, HeuristicKind kind, const AstarParams& params,
+               std::span<const Track> intruders, std::vector<Duty> duties, double start_heading_rad)
+      : intruders_(intruders),
+        duties_(std::move(duties)),
+        start_heading_rad_(start_heading_rad),
+        field_(field),
         danger_(danger),
         goal_(field.cell_of(goal_m)),
         goal_m_(goal_m),
@@ -237,10 +255,12 @@ class FlyableSpace {
 
   [[nodiscard]] double heuristic(const State& s) const {
     const auto intruders = danger_.at(s.step);
-    const Vec2 dir = heading_unit(s.heading_rad);
+    const Vec2 velocity = heading_unit(s.heading_rad) * spec_.speed_mps;
+    const double left = -wrap_pi(s.heading_rad - start_heading_rad_);
     return kind_ == HeuristicKind::kConservative
-               ? conservative_heuristic(s.cell, dir, goal_, intruders, params_)
-               : aggressive_heuristic(s.cell, dir, goal_, intruders, cells_, params_);
+               ? conservative_heuristic(s.cell, velocity, left, goal_, intruders, duties_, params_)
+               : aggressive_heuristic(s.cell, velocity, left, goal_, intruders, duties_, cells_,
+                                      params_);
   }
 
   // Straight first, then right, then left, as the grid form.
@@ -255,9 +275,9 @@ class FlyableSpace {
         std::abs(wrap_pi(heading_of(goal_m_ - s.position_m) - s.heading_rad)) <= turn_rad_) {
       const double elapsed = s.elapsed_s + to_goal / spec_.speed_mps;
       if (!blocked(s, (s.position_m + goal_m_) * 0.5, goal_m_, elapsed)) {
-        visit(State{goal_m_, heading_of(goal_m_ - s.position_m), elapsed, step_of(elapsed), goal_,
-                    true},
-              to_goal / field_.cell_m);
+        const double heading = heading_of(goal_m_ - s.position_m);
+        visit(State{goal_m_, heading, elapsed, step_of(elapsed), goal_, true},
+              to_goal / field_.cell_m + rules_cost(s, goal_m_, elapsed, heading));
       }
     }
     for (const int turn : {0, 1, -1}) {
@@ -270,7 +290,8 @@ class FlyableSpace {
       const Vec2 mid = fly_tick(pose, spec_, s.heading_rad + 0.5 * turn * turn_rad_, 0.5 * step_s_)
                            .pose.position;
       if (blocked(s, mid, end, elapsed)) continue;
-      visit(State{end, wrap_two_pi(heading), elapsed, s.step + 1, cell, false}, move_cells_);
+      visit(State{end, wrap_two_pi(heading), elapsed, s.step + 1, cell, false},
+            move_cells_ + rules_cost(s, end, elapsed, heading));
     }
   }
 
@@ -288,6 +309,34 @@ class FlyableSpace {
     return danger_.move_blocked(s.cell, s.step, field_.cell_of(end), step_of(end_s));
   }
 
+  // What the rules of the air add to a move's cost (in cells): for every intruder it gives way
+  // to, rules_cells_per_m for each metre the move goes the wrong way round it; while it stands
+  // on for one that is closing, the same for each radian its heading is left of the plan's
+  // start beyond stand_on_left_rad, times a move's length. In the cost, not the heuristic: the
+  // heuristic's factors multiply distances far larger than any one move, so a side priced there is
+  // outweighed by how near a node is.
+  [[nodiscard]] double rules_cost(const State& s, Vec2 end, double end_s, double heading) const {
+    double wrong_m = 0.0;
+    bool standing_on = false;
+    for (std::size_t i = 0; i < intruders_.size(); ++i) {
+      const Track& t = intruders_[i];
+      if (duties_[i] == Duty::kGiveWay) {
+        wrong_m += wrong_way_round_m(s.position_m, end, t.position_m + t.velocity_mps * s.elapsed_s,
+                                     t.position_m + t.velocity_mps * end_s, params_.rules_range_m);
+      } else if (duties_[i] == Duty::kStandOn) {
+        standing_on = true;
+      }
+    }
+    if (standing_on) {
+      const double left_rad = -wrap_pi(heading - start_heading_rad_);
+      wrong_m += std::max(0.0, left_rad - params_.stand_on_left_rad) * move_m_;
+    }
+    return params_.rules_cells_per_m * wrong_m;
+  }
+
+  std::span<const Track> intruders_;
+  std::vector<Duty> duties_;  // toward each intruder, in the order of intruders_
+  double start_heading_rad_;
   const Field& field_;
   const DangerGrid& danger_;
   Cell goal_;
@@ -334,8 +383,8 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   const Field& field = *request.field;
   const DangerRule rule{DangerModel(params_.danger_model), params_.danger_radius_cells,
                         params_.danger_clearance_m};
+  if (Motion(params_.motion) == Motion::kFlyable) return plan_flyable(request, rule);
   const DangerGrid danger(field, request.intruders, request.step_s, rule);
-  if (Motion(params_.motion) == Motion::kFlyable) return plan_flyable(request, danger);
   const SpaceTimeGrid space(field, danger, request.goal_m, request.step_s, request.spec.speed_mps,
                             kind_, params_);
   const SpaceTimeState start{field.cell_of(request.own.position),
@@ -358,9 +407,50 @@ PlanResult AstarPlanner::plan(const PlanRequest& request) {
   return result;
 }
 
-PlanResult AstarPlanner::plan_flyable(const PlanRequest& request, const DangerGrid& danger) const {
+std::vector<Duty> AstarPlanner::duties_of(const PlanRequest& request) {
+  std::vector<HeldDuty> held;
+  std::vector<Duty> duties;
+  for (std::size_t i = 0; i < request.intruders.size(); ++i) {
+    // The rules are a convention between aircraft that both keep it: toward one that shares no
+    // intent, or follows no rules, this UAV only keeps clear.
+    if (i >= request.intruder_intents.size() || !request.intruder_intents[i].is_cooperative) {
+      duties.push_back(Duty::kKeepClear);
+      continue;
+    }
+    const Duty now = duty_toward(request.own, request.own_velocity_mps, request.intruders[i],
+                                 params_.duty_margin_rad);
+    Duty duty = now;
+    if (i < request.intruder_ids.size()) {
+      const std::uint64_t id = request.intruder_ids[i];
+      const auto it = std::find_if(held_.begin(), held_.end(), [&](const HeldDuty& h) {
+        return h.intruder_id == id && request.now_s - h.seen_s <= params_.duty_memory_s;
+      });
+      if (it != held_.end() && it->duty != Duty::kNone) duty = it->duty;
+      held.push_back({id, duty, request.now_s});
+    }
+    // Once the pair stops closing a UAV that gave way owes nothing more; one that stands on
+    // keeps standing on while the other is in sight (it may still be turning behind it).
+    duties.push_back(now == Duty::kNone && duty != Duty::kStandOn ? Duty::kNone : duty);
+  }
+  held_ = std::move(held);
+  return duties;
+}
+
+PlanResult AstarPlanner::plan_flyable(const PlanRequest& request, const DangerRule& rule) {
+  // The rules of the air: a cooperative intruder this UAV stands on for gives way to it with
+  // the full clearance from this UAV's prediction (which holds while this UAV stands on), so
+  // this UAV keeps only stand_on_clearance_m from it; the others are avoided with the full
+  // clearance, each on the side its duty says.
+  std::vector<Duty> duties = duties_of(request);
+  std::vector<double> clearances;
+  for (const Duty d : duties) {
+    clearances.push_back(d == Duty::kStandOn ? params_.stand_on_clearance_m : rule.clearance_m);
+  }
+  const DangerGrid danger(*request.field, request.intruders, request.step_s, rule,
+                          std::move(clearances));
   const FlyableSpace space(*request.field, danger, request.goal_m, request.step_s, request.spec,
-                           kind_, params_);
+                           kind_, params_, request.intruders, std::move(duties),
+                           request.own.heading_rad);
   const auto search =
       best_first_search(space, space.start(request.own), std::size_t(params_.node_budget),
                         thread_scratch<FlyableScratch>().search);

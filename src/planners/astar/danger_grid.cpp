@@ -3,12 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <utility>
 
 namespace uavca {
 
 DangerGrid::DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
                        const DangerRule& rule)
-    : field_(field), intruders_(intruders.begin(), intruders.end()), step_s_(step_s), rule_(rule) {}
+    : DangerGrid(field, intruders, step_s, rule,
+                 std::vector<double>(intruders.size(), rule.clearance_m)) {}
+
+DangerGrid::DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
+                       const DangerRule& rule, std::vector<double> clearances_m)
+    : field_(field),
+      intruders_(intruders.begin(), intruders.end()),
+      step_s_(step_s),
+      rule_(rule),
+      clearances_m_(std::move(clearances_m)) {}
 
 Vec2 DangerGrid::position_at(std::size_t i, int step) const {
   return intruders_[i].position_m + intruders_[i].velocity_mps * (step * step_s_);
@@ -30,14 +40,14 @@ void DangerGrid::extend_to(std::size_t k) const {
 std::vector<Cell> DangerGrid::blocked_cells(int step) const {
   std::vector<Cell> cells;
   if (rule_.model == DangerModel::kSwept) {
-    const int reach = int(std::ceil(rule_.clearance_m / field_.cell_m));
     for (std::size_t i = 0; i < intruders_.size(); ++i) {
+      const int reach = int(std::ceil(clearances_m_[i] / field_.cell_m));
       const Vec2 p = position_at(i, step);
       const Cell at = field_.cell_of(p);
       for (int dx = -reach; dx <= reach; ++dx) {
         for (int dy = -reach; dy <= reach; ++dy) {
           const Cell c{at.ix + dx, at.iy + dy};
-          if (field_.in_grid(c) && distance(field_.center_of(c), p) < rule_.clearance_m) {
+          if (field_.in_grid(c) && distance(field_.center_of(c), p) < clearances_m_[i]) {
             cells.push_back(c);
           }
         }
@@ -74,14 +84,15 @@ bool DangerGrid::move_blocked(Cell from, int step_from, Cell to, int step_to) co
 bool DangerGrid::sweep_blocked(Vec2 from_m, double from_s, Vec2 to_m, double to_s) const {
   const double duration_s = to_s - from_s;
   const Track own{from_m, duration_s > 0.0 ? (to_m - from_m) / duration_s : Vec2{}};
-  for (const Track& t : intruders_) {
+  for (std::size_t i = 0; i < intruders_.size(); ++i) {
+    const Track& t = intruders_[i];
     // Both fly straight over the move: their nearest moment is the closest approach from the
     // move's start, clamped to the move's interval.
     const Track intruder{t.position_m + t.velocity_mps * from_s, t.velocity_mps};
     const double s = std::clamp(closest_approach(own, intruder).tau_s, 0.0, duration_s);
     const Vec2 apart =
         intruder.position_m + intruder.velocity_mps * s - (own.position_m + own.velocity_mps * s);
-    if (norm(apart) < rule_.clearance_m) return true;
+    if (norm(apart) < clearances_m_[i]) return true;
   }
   return false;
 }

@@ -2,12 +2,14 @@
 // The thesis's two heuristics (3.3.3), as pure functions over cells so they can be checked by
 // hand. Distances are Manhattan, in cells: "every unit of the x, y difference can be treated
 // as moving one grid" (3.2.1).
+#include <algorithm>
 #include <cstdlib>
 #include <span>
 
 #include "core/vec2.hpp"
 #include "planners/astar/astar_params.hpp"
 #include "planners/astar/danger_grid.hpp"
+#include "planners/astar/right_of_way.hpp"
 #include "world/field.hpp"
 
 namespace uavca {
@@ -56,6 +58,35 @@ namespace uavca {
   return awareness_gain(node, heading_direction(heading_index), intruder, params);
 }
 
+// The flyable form's factor, where the rules of the air (planners/astar/right_of_way.hpp) set
+// the side: toward an intruder it gives way to, a move that keeps it on the left (passing
+// behind it, or to the right of it) costs retreat_gain and one that keeps it on the right or
+// dead ahead approach_gain x right_of_way_gain, graded by the sine of the angle between the
+// move and the intruder so that every turn toward the right side pays; toward one it stands on
+// for, a move turned left of the plan's start heading costs approach_gain x right_of_way_gain
+// and any other retreat_gain. A node behind the intruder, or an intruder owed nothing, costs
+// behind_gain; toward one it only keeps clear of, the thesis's sign tests. `velocity` is the
+// move's (m/s): a node counts as behind the intruder when the two are not closing there, so
+// that an overtaking UAV, always behind the one it overtakes, still gives way.
+[[nodiscard]] inline double duty_gain(Cell node, Vec2 velocity, double left_of_start_rad,
+                                      const IntruderAtStep& intruder, Duty duty,
+                                      const AstarParams& params) {
+  if (duty == Duty::kKeepClear) return awareness_gain(node, velocity, intruder, params);
+  if (duty == Duty::kNone) return params.behind_gain;  // not closing: nothing owed
+  const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
+  if (dot(rel, intruder.velocity_mps - velocity) >= 0.0) return params.behind_gain;
+  const Vec2 dir = velocity / std::max(norm(velocity), 1e-12);
+  const double wrong = params.approach_gain * params.right_of_way_gain;
+  if (duty == Duty::kStandOn) {
+    return left_of_start_rad > params.stand_on_left_rad ? wrong : params.retreat_gain;
+  }
+  const double d = norm(rel);
+  // Abaft the move's beam the intruder is being left behind: no side to pass it on.
+  if (d == 0.0 || dot(dir, rel) <= 0.0) return params.retreat_gain;
+  const double sn = cross(dir, rel) / d;  // +1: on the left, -1: on the right
+  return params.retreat_gain + (wrong - params.retreat_gain) * 0.5 * (1.0 - sn);
+}
+
 // Eq. 3.4: H = sum_i [ alpha_i (|X0-Xg| + |Y0-Yg|) + beta_i (lambda - (|Xi-X0| + |Yi-Y0|)) ],
 // alpha_i = alpha * gain_i, beta_i = beta * gain_i. The proximity term is floored at zero, so
 // an intruder beyond lambda adds nothing (rather than rewarding distance without bound). With
@@ -68,6 +99,15 @@ namespace uavca {
                                                    const AstarParams& params) {
   return conservative_heuristic(node, heading_direction(heading_index), goal, intruders, params);
 }
+
+// Eq. 3.4 with the flyable form's factor: `duties` holds one per intruder (in the order of
+// `intruders`), `velocity` is the move's (m/s), and `left_of_start_rad` is how far the node's
+// heading is left of the plan's start. Toward an intruder under the rules the factor scales
+// only the proximity term; toward one it only keeps clear of, both terms, as printed.
+[[nodiscard]] double conservative_heuristic(Cell node, Vec2 velocity, double left_of_start_rad,
+                                            Cell goal, std::span<const IntruderAtStep> intruders,
+                                            std::span<const Duty> duties,
+                                            const AstarParams& params);
 
 // Eq. 3.5 as SPEC 4 corrects it (the printed form puts the goal distance inside the negated
 // sum, which would reward moving away from the goal):
@@ -84,5 +124,14 @@ namespace uavca {
   return aggressive_heuristic(node, heading_direction(heading_index), goal, intruders, field_cells,
                               params);
 }
+
+// Eq. 3.5 with the rules of the air of the flyable form: for each intruder the node is ahead
+// of, aggressive_right_of_way_cells times how far the move keeps a give-way intruder to its
+// right (0 on the left, 1 on the right, graded by the sine), or the whole of it for a move
+// turned left of the start while standing on. The tie-break is then not needed.
+[[nodiscard]] double aggressive_heuristic(Cell node, Vec2 velocity, double left_of_start_rad,
+                                          Cell goal, std::span<const IntruderAtStep> intruders,
+                                          std::span<const Duty> duties, int field_cells,
+                                          const AstarParams& params);
 
 }  // namespace uavca
