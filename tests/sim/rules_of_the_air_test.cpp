@@ -121,7 +121,8 @@ TEST_P(RulesOfTheAir, GiveWayToTheRightAndNoLoops) {
   const Preset preset = preset_by_name("thesis");
   const std::string planner = "astar-" + e.heuristic;
   // The form every comparison flies: flyable moves, swept dangerous grids.
-  const std::vector<ParamOverride> flyable = {{"motion", "flyable"}, {"danger_model", "swept"}};
+  const std::vector<ParamOverride> flyable = {
+      {"motion", "flyable"}, {"danger_model", "swept"}, {"rules_of_the_air", "on"}};
   const RunOutput out =
       simulate(s, preset, find_planner(planner)->configure(flyable), {planner, true});
   ASSERT_TRUE(out.trace);

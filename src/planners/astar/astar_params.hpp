@@ -35,6 +35,9 @@ struct AstarParams {
   // A duty is held while the intruder stays in this UAV's requests; one missing from them for
   // longer than this starts a new encounter.
   double duty_memory_s = 5.0;
+  // The rules of the air apply toward an intruder whose closest approach, both flying on as
+  // they are, misses by less than this (the thesis's conflict distance).
+  double rules_miss_m = 30.0;
   // The price of breaking the rules (planners/astar/astar_planner.cpp, rules_cost): a metre
   // flown the wrong way round an intruder costs as much as this many cells of flight (10: 50 m
   // of flight), within rules_range_m of it (the whole of the thesis's 500 m field).
@@ -64,6 +67,11 @@ struct AstarParams {
   // UAV's own position and heading, each move one decision step of flight, straight or turning
   // at the turn-rate limit: what the UAV's kinematics fly, so a plan is flyable as planned.
   int motion = 0;
+  // The flyable form's rules of the air (planners/astar/right_of_way.hpp): 0 = off, every
+  // intruder only kept clear of by the thesis's factors; 1 = on. Off until their price in dense
+  // traffic is cut: among 16 UAVs in 500 m they raise the aggressive search's fallbacks from
+  // 2.5 % to 61 % of plans (issue 17).
+  int rules_of_the_air = 0;
   // Which dangerous grids (planners/astar/danger_grid.hpp): 0 = `cell`, the thesis's (the
   // predicted cell at the arrival step, and swaps); 1 = `swept`, every moment of every move.
   int danger_model = 0;

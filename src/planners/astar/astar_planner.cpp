@@ -44,6 +44,8 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
     }
     p.choice("motion", &AstarParams::motion, {"grid", "flyable"},
              "moves: the thesis's 8-heading cell grid, or decision steps flown at the turn rate")
+        .choice("rules_of_the_air", &AstarParams::rules_of_the_air, {"off", "on"},
+                "flyable form: duties toward cooperative intruders (give way / stand on)")
         .choice("danger_model", &AstarParams::danger_model, {"cell", "swept"},
                 "dangerous grids: the thesis's cell at the arrival step, or every moment of a move")
         .integer("danger_radius_cells", &AstarParams::danger_radius_cells, "cells", 0, 100,
@@ -60,6 +62,8 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
               "flyable form: cost of each metre flown the wrong way round a give-way intruder")
         .real("rules_range_m", &AstarParams::rules_range_m, "m", 0, 1e5,
               "flyable form: the wrong way round an intruder costs only within this range")
+        .real("rules_miss_m", &AstarParams::rules_miss_m, "m", 0, 1e5,
+              "flyable form: the rules apply toward an intruder whose closest approach is nearer")
         .real("duty_memory_s", &AstarParams::duty_memory_s, "s", 0, 1e6,
               "flyable form: a duty is held while its intruder was in a request this recently")
         .integer("edge_margin_cells", &AstarParams::edge_margin_cells, "cells", 0, 1000,
@@ -413,19 +417,28 @@ std::vector<Duty> AstarPlanner::duties_of(const PlanRequest& request) {
   for (std::size_t i = 0; i < request.intruders.size(); ++i) {
     // The rules are a convention between aircraft that both keep it: toward one that shares no
     // intent, or follows no rules, this UAV only keeps clear.
-    if (i >= request.intruder_intents.size() || !request.intruder_intents[i].is_cooperative) {
+    if (params_.rules_of_the_air == 0 || i >= request.intruder_intents.size() ||
+        !request.intruder_intents[i].is_cooperative) {
       duties.push_back(Duty::kKeepClear);
       continue;
     }
-    const Duty now = duty_toward(request.own, request.own_velocity_mps, request.intruders[i],
-                                 params_.duty_margin_rad);
+    Duty now = duty_toward(request.own, request.own_velocity_mps, request.intruders[i],
+                           params_.duty_margin_rad);
+    // The rules are for aircraft converging "so as to involve risk of collision" (COLREG 15):
+    // one whose closest approach misses by more than rules_miss_m is only kept clear of.
+    const double miss =
+        closest_approach({request.own.position, request.own_velocity_mps}, request.intruders[i])
+            .miss_distance_m;
+    if (now != Duty::kNone && miss > params_.rules_miss_m) now = Duty::kKeepClear;
     Duty duty = now;
     if (i < request.intruder_ids.size()) {
       const std::uint64_t id = request.intruder_ids[i];
       const auto it = std::find_if(held_.begin(), held_.end(), [&](const HeldDuty& h) {
         return h.intruder_id == id && request.now_s - h.seen_s <= params_.duty_memory_s;
       });
-      if (it != held_.end() && it->duty != Duty::kNone) duty = it->duty;
+      if (it != held_.end() && (it->duty == Duty::kGiveWay || it->duty == Duty::kStandOn)) {
+        duty = it->duty;
+      }
       held.push_back({id, duty, request.now_s});
     }
     // Once the pair stops closing a UAV that gave way owes nothing more; one that stands on
