@@ -15,6 +15,7 @@
 #include "core/angle.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
+#include "support/segment_distance.hpp"
 
 namespace uavca {
 namespace {
@@ -95,12 +96,9 @@ double least_distance(const std::vector<TraceSample>& a, const std::vector<Trace
   double least = distance(a[0].position_m, b[0].position_m);
   const std::size_t n = std::min(a.size(), b.size());
   for (std::size_t k = 1; k < n; ++k) {
-    for (int s = 0; s <= 20; ++s) {
-      const double f = s / 20.0;
-      const Vec2 pa = a[k - 1].position_m + (a[k].position_m - a[k - 1].position_m) * f;
-      const Vec2 pb = b[k - 1].position_m + (b[k].position_m - b[k - 1].position_m) * f;
-      least = std::min(least, distance(pa, pb));
-    }
+    least = std::min(least,
+                     testing_support::chord_least_distance(a[k - 1].position_m, a[k].position_m,
+                                                           b[k - 1].position_m, b[k].position_m));
   }
   return least;
 }

@@ -70,16 +70,6 @@ Scenario straight_intruders(std::uint64_t seed) {
   return s;
 }
 
-// Least distance between two UAVs flying the chords a0-a1 and b0-b1 over the same tick, at
-// constant speed along each: the closest approach of their relative motion, worked out here.
-double chord_least_distance(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
-  const Vec2 r = b0 - a0;
-  const Vec2 c = (b1 - b0) - (a1 - a0);
-  const double cc = norm2(c);
-  const double f = cc > 0.0 ? std::clamp(-dot(r, c) / cc, 0.0, 1.0) : 0.0;
-  return norm(r + c * f);
-}
-
 // Whether the own UAV can keep `clear_m` from every intruder (flying straight on from its start,
 // at its speed, toward its waypoint) for `steps` seconds by some sequence of flyable moves.
 bool escapable(const Scenario& s, double clear_m, int steps) {
@@ -126,9 +116,9 @@ TEST_P(StraightIntruders, TheFlownTrackKeepsClearWheneverThePlansWerePlanned) {
     for (std::size_t i = 1; i < samples.size(); ++i) {
       const std::size_t n = std::min(samples[0].size(), samples[i].size());
       for (std::size_t k = 1; k < n; ++k) {
-        least = std::min(
-            least, chord_least_distance(samples[0][k - 1].position_m, samples[0][k].position_m,
-                                        samples[i][k - 1].position_m, samples[i][k].position_m));
+        least = std::min(least, testing_support::chord_least_distance(
+                                    samples[0][k - 1].position_m, samples[0][k].position_m,
+                                    samples[i][k - 1].position_m, samples[i][k].position_m));
       }
     }
     // Each plan, from its time to the next plan's (at most 10 s) while the UAV avoids (after

@@ -1,6 +1,7 @@
 #pragma once
 // The distance from a point to a segment, and to a polyline: how far a flown position is from
-// a planned path, for the tests that compare the two.
+// a planned path, for the tests that compare the two; and the least distance of two UAVs each
+// flying a chord over the same tick, for the tests that measure separations from samples.
 #include <algorithm>
 #include <limits>
 #include <vector>
@@ -22,6 +23,16 @@ inline double polyline_distance(Vec2 p, const std::vector<Vec2>& line) {
     least = std::min(least, segment_distance(p, line[i - 1], line[i]));
   }
   return least;
+}
+
+// Least distance between two UAVs flying the chords a0-a1 and b0-b1 over the same tick, at
+// constant speed along each: the closest approach of their relative motion, worked out here.
+inline double chord_least_distance(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+  const Vec2 r = b0 - a0;
+  const Vec2 c = (b1 - b0) - (a1 - a0);
+  const double cc = norm2(c);
+  const double f = cc > 0.0 ? std::clamp(-dot(r, c) / cc, 0.0, 1.0) : 0.0;
+  return norm(r + c * f);
 }
 
 }  // namespace uavca::testing_support

@@ -223,6 +223,8 @@ class FlyableSpace {
                std::span<const Track> intruders, std::vector<Duty> duties, double start_heading_rad)
       : intruders_(intruders),
         duties_(std::move(duties)),
+        ruled_(std::any_of(duties_.begin(), duties_.end(),
+                           [](Duty d) { return d == Duty::kGiveWay || d == Duty::kStandOn; })),
         start_heading_rad_(start_heading_rad),
         field_(field),
         danger_(danger),
@@ -315,11 +317,12 @@ class FlyableSpace {
 
   // What the rules of the air add to a move's cost (in cells): for every intruder it gives way
   // to, rules_cells_per_m for each metre the move goes the wrong way round it; while it stands
-  // on for one that is closing, the same for each radian its heading is left of the plan's
+  // on for one, the same for each radian its heading is left of the plan's
   // start beyond stand_on_left_rad, times a move's length. In the cost, not the heuristic: the
   // heuristic's factors multiply distances far larger than any one move, so a side priced there is
   // outweighed by how near a node is.
   [[nodiscard]] double rules_cost(const State& s, Vec2 end, double end_s, double heading) const {
+    if (!ruled_) return 0.0;
     double wrong_m = 0.0;
     bool standing_on = false;
     for (std::size_t i = 0; i < intruders_.size(); ++i) {
@@ -340,6 +343,7 @@ class FlyableSpace {
 
   std::span<const Track> intruders_;
   std::vector<Duty> duties_;  // toward each intruder, in the order of intruders_
+  bool ruled_;                // whether any duty is one of the rules'
   double start_heading_rad_;
   const Field& field_;
   const DangerGrid& danger_;

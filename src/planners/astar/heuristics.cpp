@@ -5,40 +5,14 @@
 
 namespace uavca {
 
-double conservative_heuristic(Cell node, Vec2 dir, Cell goal,
-                              std::span<const IntruderAtStep> intruders,
-                              const AstarParams& params) {
-  const double goal_cells = manhattan_cells(node, goal);
-  if (intruders.empty()) return goal_cells;
-  const double goal_term = params.alpha * goal_cells;
-  double h = 0.0;
-  for (const auto& intruder : intruders) {
-    const double gain = awareness_gain(node, dir, intruder, params);
-    const double proximity =
-        std::max(0.0, params.lambda_cells - manhattan_cells(intruder.cell, node));
-    h += gain * (goal_term + params.beta * proximity);
-  }
-  return h;
+namespace {
+
+// No duties given (the grid form): every intruder is only kept clear of, as the thesis has it.
+Duty duty_of(std::span<const Duty> duties, std::size_t i) {
+  return duties.empty() ? Duty::kKeepClear : duties[i];
 }
 
-double aggressive_heuristic(Cell node, Vec2 dir, Cell goal,
-                            std::span<const IntruderAtStep> intruders, int field_cells,
-                            const AstarParams& params) {
-  const double goal_cells = manhattan_cells(node, goal);
-  if (intruders.empty()) return params.aggressive_weight * goal_cells;
-  double spread = 0.0;
-  double tie_break = 0.0;
-  for (const auto& intruder : intruders) {
-    spread += std::min<double>(manhattan_cells(intruder.cell, node), params.aggressive_reach_cells);
-    const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
-    if (dot(rel, intruder.velocity_mps) < 0.0 && cross(dir, rel) < 0.0) {
-      tie_break += params.aggressive_tie_break;
-    }
-  }
-  return params.aggressive_weight *
-             (goal_cells + params.aggressive_k * (2.0 * field_cells - spread)) +
-         tie_break;
-}
+}  // namespace
 
 double conservative_heuristic(Cell node, Vec2 velocity, double left_of_start_rad, Cell goal,
                               std::span<const IntruderAtStep> intruders,
@@ -49,14 +23,15 @@ double conservative_heuristic(Cell node, Vec2 velocity, double left_of_start_rad
   double h = 0.0;
   for (std::size_t i = 0; i < intruders.size(); ++i) {
     const auto& intruder = intruders[i];
-    const double gain = duty_gain(node, velocity, left_of_start_rad, intruder, duties[i], params);
+    const Duty duty = duty_of(duties, i);
+    const double gain = duty_gain(node, velocity, left_of_start_rad, intruder, duty, params);
     const double proximity =
         std::max(0.0, params.lambda_cells - manhattan_cells(intruder.cell, node));
     // Toward an intruder under the rules the factor prices only the proximity, so that the goal
     // distance stays what it is and the side of passing is priced by the rules' move cost
     // (astar_planner.cpp); toward any other, Eq. 3.4 as printed.
-    h += duties[i] == Duty::kKeepClear ? gain * (goal_term + params.beta * proximity)
-                                       : goal_term + gain * params.beta * proximity;
+    h += duty == Duty::kKeepClear ? gain * (goal_term + params.beta * proximity)
+                                  : goal_term + gain * params.beta * proximity;
   }
   return h;
 }
@@ -72,15 +47,16 @@ double aggressive_heuristic(Cell node, Vec2 velocity, double left_of_start_rad, 
     const auto& intruder = intruders[i];
     spread += std::min<double>(manhattan_cells(intruder.cell, node), params.aggressive_reach_cells);
     const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
-    if (duties[i] == Duty::kKeepClear) {  // the thesis's tie-break
+    const Duty duty = duty_of(duties, i);
+    if (duty == Duty::kKeepClear) {  // the thesis's tie-break
       if (dot(rel, intruder.velocity_mps) < 0.0 && cross(velocity, rel) < 0.0) {
         rules += params.aggressive_tie_break;
       }
       continue;
     }
     const bool closing = dot(rel, intruder.velocity_mps - velocity) < 0.0;
-    if (!closing || duties[i] == Duty::kNone) continue;
-    if (duties[i] == Duty::kStandOn) {
+    if (!closing || duty == Duty::kNone) continue;
+    if (duty == Duty::kStandOn) {
       if (left_of_start_rad > params.stand_on_left_rad)
         rules += params.aggressive_right_of_way_cells;
       continue;

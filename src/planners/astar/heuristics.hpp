@@ -90,24 +90,24 @@ namespace uavca {
 // Eq. 3.4: H = sum_i [ alpha_i (|X0-Xg| + |Y0-Yg|) + beta_i (lambda - (|Xi-X0| + |Yi-Y0|)) ],
 // alpha_i = alpha * gain_i, beta_i = beta * gain_i. The proximity term is floored at zero, so
 // an intruder beyond lambda adds nothing (rather than rewarding distance without bound). With
-// no intruder, H is the Manhattan distance.
-[[nodiscard]] double conservative_heuristic(Cell node, Vec2 dir, Cell goal,
-                                            std::span<const IntruderAtStep> intruders,
+// no intruder, H is the Manhattan distance. The flyable form gives `duties`, one per intruder
+// (in the order of `intruders`; empty: all kKeepClear, the thesis's), `velocity`, the move's
+// (m/s), and `left_of_start_rad`, how far the node's heading is left of the plan's start:
+// toward an intruder under the rules the factor scales only the proximity term.
+[[nodiscard]] double conservative_heuristic(Cell node, Vec2 velocity, double left_of_start_rad,
+                                            Cell goal, std::span<const IntruderAtStep> intruders,
+                                            std::span<const Duty> duties,
                                             const AstarParams& params);
+[[nodiscard]] inline double conservative_heuristic(Cell node, Vec2 dir, Cell goal,
+                                                   std::span<const IntruderAtStep> intruders,
+                                                   const AstarParams& params) {
+  return conservative_heuristic(node, dir, 0.0, goal, intruders, {}, params);
+}
 [[nodiscard]] inline double conservative_heuristic(Cell node, int heading_index, Cell goal,
                                                    std::span<const IntruderAtStep> intruders,
                                                    const AstarParams& params) {
   return conservative_heuristic(node, heading_direction(heading_index), goal, intruders, params);
 }
-
-// Eq. 3.4 with the flyable form's factor: `duties` holds one per intruder (in the order of
-// `intruders`), `velocity` is the move's (m/s), and `left_of_start_rad` is how far the node's
-// heading is left of the plan's start. Toward an intruder under the rules the factor scales
-// only the proximity term; toward one it only keeps clear of, both terms, as printed.
-[[nodiscard]] double conservative_heuristic(Cell node, Vec2 velocity, double left_of_start_rad,
-                                            Cell goal, std::span<const IntruderAtStep> intruders,
-                                            std::span<const Duty> duties,
-                                            const AstarParams& params);
 
 // Eq. 3.5 as SPEC 4 corrects it (the printed form puts the goal distance inside the negated
 // sum, which would reward moving away from the goal):
@@ -115,23 +115,24 @@ namespace uavca {
 // cells, w = aggressive_weight (the weight of H against G), k = aggressive_k; plus
 // aggressive_tie_break for each intruder the node is ahead of with it on the move's right. Each
 // distance in the sum is capped at aggressive_reach_cells (see AstarParams).
-[[nodiscard]] double aggressive_heuristic(Cell node, Vec2 dir, Cell goal,
-                                          std::span<const IntruderAtStep> intruders,
-                                          int field_cells, const AstarParams& params);
+// The flyable form's rules of the air (with `duties`, as in conservative_heuristic): for each
+// intruder the node is ahead of, aggressive_right_of_way_cells times how far the move keeps a
+// give-way intruder to its right (0 on the left, 1 on the right, graded by the sine), or the
+// whole of it for a move turned left of the start while standing on, in place of the tie-break.
+[[nodiscard]] double aggressive_heuristic(Cell node, Vec2 velocity, double left_of_start_rad,
+                                          Cell goal, std::span<const IntruderAtStep> intruders,
+                                          std::span<const Duty> duties, int field_cells,
+                                          const AstarParams& params);
+[[nodiscard]] inline double aggressive_heuristic(Cell node, Vec2 dir, Cell goal,
+                                                 std::span<const IntruderAtStep> intruders,
+                                                 int field_cells, const AstarParams& params) {
+  return aggressive_heuristic(node, dir, 0.0, goal, intruders, {}, field_cells, params);
+}
 [[nodiscard]] inline double aggressive_heuristic(Cell node, int heading_index, Cell goal,
                                                  std::span<const IntruderAtStep> intruders,
                                                  int field_cells, const AstarParams& params) {
   return aggressive_heuristic(node, heading_direction(heading_index), goal, intruders, field_cells,
                               params);
 }
-
-// Eq. 3.5 with the rules of the air of the flyable form: for each intruder the node is ahead
-// of, aggressive_right_of_way_cells times how far the move keeps a give-way intruder to its
-// right (0 on the left, 1 on the right, graded by the sine), or the whole of it for a move
-// turned left of the start while standing on. The tie-break is then not needed.
-[[nodiscard]] double aggressive_heuristic(Cell node, Vec2 velocity, double left_of_start_rad,
-                                          Cell goal, std::span<const IntruderAtStep> intruders,
-                                          std::span<const Duty> duties, int field_cells,
-                                          const AstarParams& params);
 
 }  // namespace uavca
