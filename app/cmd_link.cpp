@@ -93,7 +93,8 @@ int run_link(const LinkOptions& o) {
   config.field_m = o.field_m;
   config.cell_m = config.preset.world.cell_m;
   config.timing = o.transfer.timing(o.speedup);
-  auto planners = configure_planners({o.planner}, planner_overrides);
+  auto planners =
+      configure_planners({o.planner}, planner_overrides, config.preset.planner_defaults);
 
   auto socket = mavlink::UdpSocket::listen(endpoint);
   mavlink::AvoidanceLink link(config, planners.front().second,

@@ -101,7 +101,7 @@ int run_simulate(const SimulateOptions& o) {
   const Scenario scenario = read_scenario_file(o.file, preset.world);
 
   // Check every planner and its parameters before running anything.
-  const auto runs = configure_planners(o.planners, planner_overrides);
+  const auto runs = configure_planners(o.planners, planner_overrides, preset.planner_defaults);
   for (const std::string* file : {&o.trace, &o.html}) {
     if (file->empty()) continue;
     if (runs.size() != 1) throw InputError("--trace and --html take a run of one planner");

@@ -84,7 +84,9 @@ std::string settings_json(const StudySpec& spec, const Preset& preset,
                           const std::vector<ParamOverride>& planner_overrides) {
   nlohmann::json params = nlohmann::json::object();
   for (const auto& p : preset.describe()) params[p.name] = p.value;
+  // The planners' parameters as run: the preset's, then --set's over them.
   nlohmann::json planner = nlohmann::json::object();
+  for (const auto& o : preset.planner_defaults) planner[o.key] = o.value;
   for (const auto& o : planner_overrides) planner[o.key] = o.value;
   nlohmann::json settings{{"seed", std::to_string(spec.seed)},
                           {"preset", preset.name},
@@ -270,7 +272,8 @@ int run_study_command(StudyOptions& o) {
   for (const auto& c : spec.courses) {
     check_run_limits(c.scenario.uavs.size(), c.scenario.field, preset.sim, false);
   }
-  const PlannerFactories factories = configure_planners(spec.planners, planner_overrides);
+  const PlannerFactories factories =
+      configure_planners(spec.planners, planner_overrides, preset.planner_defaults);
 
   std::vector<RunKey> runs = enumerate_runs(spec);
   if (!o.shard.empty()) {

@@ -33,7 +33,8 @@ Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const 
 }
 
 std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
-    const std::vector<std::string>& names, const std::vector<ParamOverride>& overrides) {
+    const std::vector<std::string>& names, const std::vector<ParamOverride>& overrides,
+    const std::vector<ParamOverride>& preset_defaults) {
   std::vector<std::pair<std::string, PlannerFactory>> factories;
   std::vector<bool> used(overrides.size(), false);
   for (const auto& name : names) {
@@ -42,6 +43,9 @@ std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
       throw InputError("unknown planner '" + name + "' (known: " + planner_names() + ")");
     }
     std::vector<ParamOverride> mine;
+    for (const ParamOverride& d : preset_defaults) {
+      if (entry->accepts(d.key)) mine.push_back(d);
+    }
     for (std::size_t i = 0; i < overrides.size(); ++i) {
       if (!entry->accepts(overrides[i].key)) continue;
       mine.push_back(overrides[i]);

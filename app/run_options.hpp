@@ -22,10 +22,12 @@ struct RunOptions {
   [[nodiscard]] Preset resolve(std::vector<ParamOverride>* planner_overrides) const;
 };
 
-// Each named planner configured with the overrides it accepts. InputError for an unknown planner,
-// a bad value, or an override that none of them accepts.
+// Each named planner configured with the preset's planner defaults it has, then the overrides
+// it accepts. InputError for an unknown planner, a bad value, or an override that none of them
+// accepts (a preset default that a planner lacks is not its concern).
 [[nodiscard]] std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
-    const std::vector<std::string>& names, const std::vector<ParamOverride>& overrides);
+    const std::vector<std::string>& names, const std::vector<ParamOverride>& overrides,
+    const std::vector<ParamOverride>& preset_defaults = {});
 
 // `--origin LAT,LON`: the field's south-west corner in degrees; InputError otherwise.
 [[nodiscard]] GeoOrigin parse_origin(const std::string& text);

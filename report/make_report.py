@@ -1332,6 +1332,23 @@ def setting_text(v):
     return str(v)
 
 
+def astar_form(study):
+    """Which form the A* searches flew (issue 17), from the planner parameters as run; None when
+    the study has no A* planner."""
+    planners = study.settings.get("planners") or study.planners
+    if not any(str(p).startswith("astar") for p in planners):
+        return None
+    pp = study.settings.get("planner_params") or {}
+    motion, danger = pp.get("motion", "grid"), pp.get("danger_model", "cell")
+    if motion == "flyable" and danger == "swept":
+        text = "swept, flyable: moves at the turn rate from the UAV's own pose, dangerous grids swept over each move"
+    elif motion == "grid" and danger == "cell":
+        text = "the thesis's as printed: 8 headings a cell, dangerous grids at the arrival cell and step"
+    else:
+        text = "mixed"
+    return f"{text} (`motion={motion}`, `danger_model={danger}`)"
+
+
 def config_section(study):
     s = study.settings
     L = ["## Configuration", ""]
@@ -1348,6 +1365,7 @@ def config_section(study):
         ("fields (m)", ", ".join(ffield(f) for f in (s.get("fields") or study.fields))),
         ("scenarios per configuration", s.get("scenarios", "n/a") if not s.get("courses") else
          f"the course files of its field and plane count ({len(s['courses'])} courses in all)"),
+        ("form of the A* searches", astar_form(study) or "no A* planner"),
         ("overrides (`--set`)", ", ".join(f"`{k}={v}`" for k, v in (s.get("overrides") or {}).items()) or "none"),
         ("crash rule (from the runs)", ", ".join(study.crash_rules) or "n/a"),
         ("runs in runs.csv", f"{study.n_runs}" + (f" (the grid has {expected})" if expected else "")),
@@ -1830,7 +1848,11 @@ def comparison_section(study, figdir, stats):
          "section 4.6 compares its conservative A\\* with the MILP, APF and DSAS results of Holt [17] "
          "(Fig. 4.11-4.13). Intervals are 95 % percentile-bootstrap intervals of the mean "
          f"({BOOT_RESAMPLES} resamples, fixed seed). Two planners are **tied** in a configuration when the "
-         "paired bootstrap interval of their difference on the scenarios both ran includes 0.", ""]
+         "paired bootstrap interval of their difference on the scenarios both ran includes 0."]
+    form = astar_form(study)
+    if form:
+        L += ["", f"The A\\* searches flew in the form: {form}."]
+    L += [""]
 
     def best_set(field, n):
         leader, ties, _ = cmp.best(field, n)

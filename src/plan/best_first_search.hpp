@@ -94,6 +94,19 @@ auto fallback_rank(const S& space, const typename S::State& state, double h) {
   }
 }
 
+// Whether a space's search, out of budget with a goal already generated (but not yet popped: its
+// f was not yet the least), returns the cheapest such goal rather than a partial path. A space
+// opts in with `static constexpr bool kKeepsGeneratedGoal = true`: a whole checked path is
+// better than a partial one, but the thesis's grid search keeps its printed behaviour.
+template <class S>
+constexpr bool keeps_generated_goal() {
+  if constexpr (requires { S::kKeepsGeneratedGoal; }) {
+    return S::kKeepsGeneratedGoal;
+  } else {
+    return false;
+  }
+}
+
 template <SearchSpace S>
 [[nodiscard]] SearchResult<typename S::State> best_first_search(
     const S& space, const typename S::State& start, std::size_t node_budget,
@@ -113,6 +126,7 @@ template <SearchSpace S>
   SearchResult<State> result;
   std::uint64_t order = 0;
   std::size_t most_promising = 0;
+  std::optional<std::size_t> cheapest_goal;  // generated, not popped (keeps_generated_goal)
   std::optional<decltype(fallback_rank(space, start, 0.0))> best_rank;
   const auto path_to = [&](std::size_t node) {
     for (std::int64_t i = std::int64_t(node); i >= 0; i = nodes[std::size_t(i)].parent) {
@@ -146,6 +160,11 @@ template <SearchSpace S>
       return result;
     }
     if (result.nodes_expanded >= node_budget) {
+      if (cheapest_goal) {
+        result.outcome = SearchOutcome::kFound;
+        path_to(*cheapest_goal);
+        return result;
+      }
       result.outcome = SearchOutcome::kBudgetExhausted;
       path_to(most_promising);
       return result;
@@ -165,6 +184,11 @@ template <SearchSpace S>
       if (entry.closed || entry.best_g <= next_g) return;
       entry.best_g = next_g;
       nodes.push_back({next, next_g, std::int64_t(top.node)});
+      if constexpr (keeps_generated_goal<S>()) {
+        if (space.is_goal(next) && (!cheapest_goal || next_g < nodes[*cheapest_goal].g)) {
+          cheapest_goal = nodes.size() - 1;
+        }
+      }
       push_open({next_g + space.heuristic(next), next_g, order++, nodes.size() - 1});
     });
   }

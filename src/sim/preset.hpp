@@ -17,6 +17,9 @@ struct Preset {
   DetectParams detect;
   SimParams sim;
   GeneratorParams generator;
+  // Planner parameters the preset sets, for each planner that has them, before any --set: the
+  // form a preset's planners fly (the A* searches' motion and dangerous grids, for `compare`).
+  std::vector<ParamOverride> planner_defaults;
 
   // Applies one override if it names a parameter of the preset; false if it names none (it may
   // be a planner's). A bad value throws InputError naming the key.

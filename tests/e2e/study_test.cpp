@@ -115,6 +115,33 @@ TEST_F(Study, TheComparisonStudyRunsEveryPlannerTheSameWithAnyWorkerCount) {
   }
 }
 
+// The compare preset flies the A* searches in their flyable, swept form (issue 17): its runs are
+// those of the thesis preset with the two settings given by hand, and not those of the thesis's
+// printed form; a --set still overrides what the preset sets; a planner without the preset's
+// settings (orca) is not refused for lacking them.
+TEST_F(Study, TheComparePresetFliesTheAstarSearchesInTheirFlyableSweptForm) {
+  const std::string grid = " --scenarios 2 --fields 500 --uavs 8 --no-report --jobs 2";
+  const std::string astar = " --planners astar-conservative,orca";
+  ASSERT_EQ(run("study --preset compare" + astar + grid + " --out " + quoted(path("c"))).status, 0);
+  ASSERT_EQ(run("study --preset thesis --set motion=flyable --set danger_model=swept" + astar +
+                grid + " --out " + quoted(path("f")))
+                .status,
+            0);
+  ASSERT_EQ(run("study --preset thesis" + astar + grid + " --out " + quoted(path("t"))).status, 0);
+  ASSERT_EQ(run("study --preset compare --set motion=grid --set danger_model=cell" + astar + grid +
+                " --out " + quoted(path("g")))
+                .status,
+            0);
+  expect_same_results(path("c"), path("f"));
+  expect_same_results(path("g"), path("t"));
+  EXPECT_NE(read_all(fs::path(path("c")) / "uavs.csv"), read_all(fs::path(path("t")) / "uavs.csv"));
+  const auto settings = nlohmann::json::parse(read_all(fs::path(path("c")) / "study.json"));
+  EXPECT_EQ(settings["planner_params"]["motion"], "flyable");
+  EXPECT_EQ(settings["planner_params"]["danger_model"], "swept");
+  const auto overridden = nlohmann::json::parse(read_all(fs::path(path("g")) / "study.json"));
+  EXPECT_EQ(overridden["planner_params"]["motion"], "grid");
+}
+
 TEST_F(Study, RunningAgainSkipsFinishedRuns) {
   ASSERT_EQ(study(path("s")).status, 0);
   const CliResult again = study(path("s"));

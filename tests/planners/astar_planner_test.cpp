@@ -367,7 +367,6 @@ TEST_P(AstarBothHeuristics, FlyablePlansTurnAsTheUavCanAndKeepTheClearance) {
   Rng rng(11);
   const UavSpec spec;
   const double per_step = spec.max_turn_rate_rad_s * 1.0;
-  const double turn_m = spec.speed_mps * std::sin(0.5 * per_step) / (0.5 * per_step);
   int planned = 0, escapable_draws = 0, planned_escapable = 0;
   constexpr int kEncounters = 60;
   for (int e = 0; e < kEncounters; ++e) {
@@ -386,23 +385,25 @@ TEST_P(AstarBothHeuristics, FlyablePlansTurnAsTheUavCanAndKeepTheClearance) {
       EXPECT_TRUE(is_fallback(plan.status)) << e;
       continue;
     }
+    // Each move an arc at a constant rate within the limit (straight on included): its chord
+    // runs along the mean heading, half the turn past the heading before it, and is
+    // v dt sin(x)/x long (x half the turn). The last run onto the waypoint is straight, within
+    // one step's turn of the heading.
     double heading = s.heading_rad;
     Vec2 from = s.own_m;
     for (std::size_t i = 0; i < plan.path_m.size(); ++i) {
       const Vec2 chord = plan.path_m[i] - from;
-      const double chord_heading = heading_of(chord);
+      const double half_turn = wrap_pi(heading_of(chord) - heading);
       const bool last_run = plan.status == PlanStatus::kPlanned && i + 1 == plan.path_m.size();
-      const double allowed = (i == 0 ? 0.5 : last_run ? 1.5 : 1.0) * per_step + 1e-9;
-      EXPECT_LE(std::abs(wrap_pi(chord_heading - heading)), allowed)
-          << "encounter " << e << ", point " << i;
-      if (!last_run) {
-        // Straight on (5 m), or an arc at the full rate (its chord 5 m x sin(x)/x, x half the
-        // turn).
-        const double length = norm(chord);
-        EXPECT_TRUE(std::abs(length - spec.speed_mps) < 1e-6 || std::abs(length - turn_m) < 1e-6)
-            << "encounter " << e << ", point " << i << ": " << length << " m";
+      if (last_run) {
+        EXPECT_LE(std::abs(half_turn), per_step + 1e-9) << "encounter " << e << ", last run";
+        EXPECT_LE(norm(chord), spec.speed_mps + 1e-9) << "encounter " << e << ", last run";
+        break;
       }
-      heading = chord_heading;
+      EXPECT_LE(std::abs(2.0 * half_turn), per_step + 1e-9) << "encounter " << e << ", point " << i;
+      const double sinc = std::abs(half_turn) < 1e-9 ? 1.0 : std::sin(half_turn) / half_turn;
+      EXPECT_NEAR(norm(chord), spec.speed_mps * sinc, 1e-6) << "encounter " << e << ", point " << i;
+      heading += 2.0 * half_turn;
       from = plan.path_m[i];
     }
     for (const Track& t : s.intruders) {

@@ -90,6 +90,11 @@ struct AstarParams {
   // time bound of a 1 s decision step with 16 UAVs deciding; over the thesis scenarios a larger
   // budget (5000) changed no survival rate beyond noise.
   int node_budget = 1500;
+  // The flyable form's analytic expansion (hybrid A*'s shot at the goal): from every node at a
+  // decision step that is a multiple of this, the UAV's own guidance flown onto the waypoint is
+  // tried as one more successor. 0: never.
+  int shot_every_steps = 4;
+  int shot_after_nodes = 750;
 
   [[nodiscard]] static const ParamTable<AstarParams>& table(HeuristicKind kind);
 };

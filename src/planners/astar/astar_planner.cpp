@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "core/angle.hpp"
@@ -69,7 +70,12 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
         .integer("edge_margin_cells", &AstarParams::edge_margin_cells, "cells", 0, 1000,
                  "cells this close to the field's edge are not searched (but the goal)")
         .integer("node_budget", &AstarParams::node_budget, "nodes", 1, 100000000,
-                 "expanded nodes before the search gives up (fallback)");
+                 "expanded nodes before the search gives up (fallback)")
+        .integer("shot_every_steps", &AstarParams::shot_every_steps, "steps", 0, 1000,
+                 "flyable form: from nodes at multiples of this step, try flying onto the "
+                 "waypoint directly (0: never)")
+        .integer("shot_after_nodes", &AstarParams::shot_after_nodes, "nodes", 0, 100000000,
+                 "flyable form: the shot is tried only once the search expanded this many");
     return p;
   };
   static const auto conservative = make(HeuristicKind::kConservative);
@@ -204,6 +210,7 @@ struct FlownState {
   int step = 0;
   Cell cell;
   bool at_goal = false;
+  bool by_shot = false;  // the goal, reached from the parent by the shot (FlyableSpace::shot)
 };
 
 // The search of the flyable form: from the UAV's own pose, each move one decision step flown
@@ -217,6 +224,7 @@ class FlyableSpace {
  public:
   using State = FlownState;
   static constexpr int kSectors = 16;
+  static constexpr bool kKeepsGeneratedGoal = true;
 
   FlyableSpace(const Field& field, const DangerGrid& danger, Vec2 goal_m, double step_s,
                const UavSpec& spec, HeuristicKind kind, const AstarParams& params,
@@ -269,7 +277,8 @@ class FlyableSpace {
                                       params_);
   }
 
-  // Straight first, then right, then left, as the grid form.
+  // Straight first, then right, then left, as the grid form; then, at every shot_every_steps-th
+  // step, the shot.
   template <class Visit>
   void for_each_successor(const State& s, Visit&& visit) const {
     if (s.at_goal) return;
@@ -299,10 +308,67 @@ class FlyableSpace {
       visit(State{end, wrap_two_pi(heading), elapsed, s.step + 1, cell, false},
             move_cells_ + rules_cost(s, end, elapsed, heading));
     }
+    // Not with the rules of the air switched on: the guidance's pursuit of the waypoint knows
+    // no side to pass on, and with it 6 of the 15 two-UAV geometries of the rules' test looped
+    // with the aggressive heuristic (2 with the conservative, when tried only in searches
+    // with no duty of the rules).
+    if (params_.rules_of_the_air == 0 && params_.shot_every_steps > 0 &&
+        ++expanded_ > std::size_t(params_.shot_after_nodes) &&
+        s.step % params_.shot_every_steps == 0 && distance(s.position_m, goal_m_) > move_m_) {
+      double cost = 0.0;
+      if (const auto goal = shot(s, [&](const State&, double c) { cost += c; })) {
+        visit(*goal, cost);
+      }
+    }
+  }
+
+  // The poses the shot from `from` flies through, one a decision step, the waypoint last.
+  [[nodiscard]] std::vector<Vec2> shot_poses(const State& from) const {
+    std::vector<Vec2> poses;
+    (void)shot(from, [&](const State& s, double) { poses.push_back(s.position_m); });
+    return poses;
   }
 
  private:
   [[nodiscard]] int step_of(double elapsed_s) const { return time_step(elapsed_s, step_s_); }
+
+  // The analytic expansion of hybrid A* (Dolgov et al. 2008): from s, the UAV flies as its
+  // guidance does onto the waypoint, each decision step turning toward it at up to the turn
+  // rate, until the straight run onto it. Each move is checked and priced as the search's own
+  // are and passed to on_move with its cost; the goal state it ends in, if no move is blocked
+  // (and the waypoint is not inside the turn circle, where pursuit would orbit). A successor
+  // like any other: the goal is accepted only when popped with the least f, so the heuristic
+  // still chooses among the paths, but the last free stretch is not searched node by node.
+  template <class OnMove>
+  [[nodiscard]] std::optional<State> shot(const State& from, OnMove&& on_move) const {
+    State s = from;
+    const int moves = int(distance(s.position_m, goal_m_) / move_m_) + int(kPi / turn_rad_) + 2;
+    for (int k = 0; k < moves; ++k) {
+      const double to_goal = distance(s.position_m, goal_m_);
+      const double bearing = heading_of(goal_m_ - s.position_m);
+      if (to_goal <= move_m_ && std::abs(wrap_pi(bearing - s.heading_rad)) <= turn_rad_) {
+        const double elapsed = s.elapsed_s + to_goal / spec_.speed_mps;
+        if (blocked(s, (s.position_m + goal_m_) * 0.5, goal_m_, elapsed)) return std::nullopt;
+        State goal{goal_m_, bearing, elapsed, step_of(elapsed), goal_, true, true};
+        on_move(goal, to_goal / field_.cell_m + rules_cost(s, goal_m_, elapsed, bearing));
+        return goal;
+      }
+      const Pose pose{s.position_m, s.heading_rad};
+      const FlownTick tick = fly_tick(pose, spec_, bearing, step_s_);
+      const Vec2 end = tick.pose.position;
+      const Cell cell = field_.cell_of(end);
+      if (!field_.contains(end) || !edges_.searchable(s.cell, cell)) return std::nullopt;
+      const double elapsed = s.elapsed_s + step_s_;
+      const Vec2 mid =
+          fly_tick(pose, spec_, s.heading_rad + 0.5 * tick.turn_rate_rad_s * step_s_, 0.5 * step_s_)
+              .pose.position;
+      if (blocked(s, mid, end, elapsed)) return std::nullopt;
+      const State next{end, tick.pose.heading_rad, elapsed, s.step + 1, cell, false};
+      on_move(next, move_cells_ + rules_cost(s, end, elapsed, tick.pose.heading_rad));
+      s = next;
+    }
+    return std::nullopt;
+  }
 
   // Whether the move from s through `mid` (flown halfway through it) to `end`, ending at
   // `end_s`, is blocked by the dangerous grids.
@@ -358,6 +424,7 @@ class FlyableSpace {
   const AstarParams& params_;
   int cells_;
   EdgeMargin edges_;
+  mutable std::size_t expanded_ = 0;
 };
 
 int nearest_heading_index(double heading_rad) {
@@ -474,9 +541,15 @@ PlanResult AstarPlanner::plan_flyable(const PlanRequest& request, const DangerRu
   PlanResult result;
   result.nodes_expanded = search.nodes_expanded;
   result.status = to_plan_status(search.outcome);
-  // The poses flown to, one a decision step; a found path's last is the waypoint itself.
+  // The poses flown to, one a decision step; a found path's last is the waypoint itself (after
+  // the shot's own poses, if it was reached by the shot).
   for (std::size_t i = 1; i < search.path.size(); ++i) {
-    result.path_m.push_back(search.path[i].position_m);
+    if (search.path[i].by_shot) {
+      const auto poses = space.shot_poses(search.path[i - 1]);
+      result.path_m.insert(result.path_m.end(), poses.begin(), poses.end());
+    } else {
+      result.path_m.push_back(search.path[i].position_m);
+    }
   }
   result.dangerous_cells_by_step = explained(danger, search.path, request.explain_steps);
   return result;
