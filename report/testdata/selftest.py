@@ -19,6 +19,12 @@ scenarios, every second UAV non-cooperative) must give the survival shares and i
 out below. The same hand study with uavs.csv's `cooperative` column removed (an old study) and with
 it all 1 must report that all UAVs cooperated.
 
+Ablations: a fake study whose 16-UAV, 500 m runs are rewritten so that three statements differ by
+hand-worked amounts, with variant folders under ablation/ (one that makes a statement match, one
+that moves two closer without a match and flew another seed, one whose study is malformed, one
+with a malformed variant.json, one without variant.json), must get the section "Ablations of the
+differences" with the verdicts, conclusions and warnings worked out in check_ablations.
+
 Prints "selftest: ok" and exits 0, or names the failure and exits 1.
 """
 import csv
@@ -205,6 +211,178 @@ def check_hand_studies(tmp):
             fail("hand study, old: a stale figures/cooperation_survival.png was left")
 
 
+def rewrite_csv(path, change):
+    """Rewrite a CSV in place: change(row) edits each row (a dict of strings)."""
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        cols, rows = reader.fieldnames, list(reader)
+    for r in rows:
+        change(r)
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, cols, lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+
+
+def dense(r, planner=None):
+    return r["field_m"] in ("500", "500.0") and r["uavs"] == "16" and r["planner"] != "none" and (
+        planner is None or r["planner"] == planner)
+
+
+def flatten_dense(d):
+    """The 16-UAV, 500 m runs of both heuristics: nobody crashes, every UAV completes with a
+    deviation ratio of 1.2, and the conservative heuristic has no conflict. Returns the run ids of
+    the aggressive heuristic's runs by scenario."""
+    ids = {}
+
+    def run(r):
+        if dense(r):
+            r.update(crashes="0", crashed_uavs="0", survival_rate="1", deviation_ratio_mean="1.2",
+                     deviation_ratio_max="1.2", missions_completed="16")
+            if r["planner"] == "astar-conservative":
+                r["conflicts"] = "0"
+            else:
+                ids[int(r["scenario"])] = r["run_id"]
+    dense_ids = set()
+
+    def collect(r):
+        if dense(r):
+            dense_ids.add(r["run_id"])
+    rewrite_csv(os.path.join(d, "runs.csv"), lambda r: (collect(r), run(r)))
+
+    def uav(r):
+        if r["run_id"] in dense_ids:
+            r.update(crashed="0", crash_time_s="", waypoints_reached="4", completed="1",
+                     completion_time_s="50", deviation_ratio="1.2")
+    rewrite_csv(os.path.join(d, "uavs.csv"), uav)
+    return ids
+
+
+def make_variant(main, d, sets, conflicts=None, crash_run=None, seed=None, deviation=None, params=None):
+    """A copy of the main study as ablation variant `d`: the conservative heuristic's 16-UAV,
+    500 m runs get conflicts[scenario] conflicts; in run `crash_run` UAVs u0-u9 crash;
+    deviation {planner: ratio} sets the runs' deviation ratio (runs.csv only) in 500 m, 16 UAVs;
+    params are parameters it ran with besides its --set."""
+    shutil.copytree(main, d, ignore=shutil.ignore_patterns("ablation", "figures", "report.md", "index.html"))
+    if conflicts is not None:
+        def run(r):
+            if dense(r, "astar-conservative"):
+                r["conflicts"] = str(conflicts[int(r["scenario"])])
+        rewrite_csv(os.path.join(d, "runs.csv"), run)
+    if deviation is not None:
+        def run(r):
+            if dense(r) and r["planner"] in deviation:
+                r["deviation_ratio_mean"] = r["deviation_ratio_max"] = str(deviation[r["planner"]])
+        rewrite_csv(os.path.join(d, "runs.csv"), run)
+    if crash_run is not None:
+        def run(r):
+            if r["run_id"] == crash_run:
+                r.update(crashes="5", crashed_uavs="10", survival_rate="0.375", missions_completed="6")
+        rewrite_csv(os.path.join(d, "runs.csv"), run)
+
+        def uav(r):
+            if r["run_id"] == crash_run and int(r["uav_index"]) < 10:
+                r.update(crashed="1", crash_time_s="20", completed="0", completion_time_s="",
+                         deviation_ratio="")
+        rewrite_csv(os.path.join(d, "uavs.csv"), uav)
+    with open(os.path.join(d, "study.json")) as f:
+        st = json.load(f)
+    if seed is not None:
+        st["seed"] = seed
+    st["params"].update(x.split("=", 1) for x in sets)      # its own --set, as a study writes them
+    st["params"].update(params or {})
+    with open(os.path.join(d, "study.json"), "w") as f:
+        json.dump(st, f, indent=1)
+    with open(os.path.join(d, "variant.json"), "w") as f:
+        json.dump({"name": os.path.basename(d), "hypothesis": f"hypothesis of {os.path.basename(d)}",
+                   "sets": sets}, f)
+
+
+def check_ablations(tmp):
+    # The main study (written below): in 500 m with 16 UAVs, the conservative heuristic's 5 runs
+    # have 0 conflicts, so P(conflicts <= 100) = 1.00 against the thesis's 0.01 (+0.99); no UAV of
+    # either heuristic crashes, so the worst run keeps 16 against 3 (+13 UAVs); the aggressive
+    # 99th percentiles of the deviation ratio are 1.2, over runs and over UAVs: aggressive against
+    # 3.5 (-66 %), conservative against 4.1 (-71 %).
+    # Variant `match`: 150 conflicts in every run -> P = 0.00, within 0.05 of 0.01: matches. The
+    # aggressive runs' deviation ratio 1.3: off by -63 %, a move of 3 % against a tolerance of 15 %.
+    # Variant `closer`: 0, 0, 150, 150, 150 conflicts -> P = 0.40, off by +0.39 instead of +0.99; ten
+    # UAVs of the aggressive run of scenario 0 crash -> 6 survivors, off by +3 UAVs instead of +13;
+    # the conservative runs' deviation ratio 6.0: off by +46 %, past 4.1; it flew seed 2 and
+    # lookahead_s 40 (a stale variant), besides its own min_start_separation_m 0. Neither
+    # variant moves the aggressive ratio over UAVs (`over-uavs`).
+    main = os.path.join(tmp, "abl")
+    subprocess.run([PY, os.path.join(HERE, "make_fake.py"), main, "--scenarios", "5", "--no-trace"],
+                   check=True, capture_output=True)
+    agg = flatten_dense(main)
+    rep = report_of(main)
+    if "Ablations of the differences" in rep:
+        fail("ablations: a study without ablation/ has the section")
+    root = os.path.join(main, "ablation")
+    make_variant(main, os.path.join(root, "match"), ["crash_rule=cell"], conflicts=[150] * 5,
+                 deviation={"astar-aggressive": 1.3})
+    make_variant(main, os.path.join(root, "closer"), ["min_start_separation_m=0"], conflicts=[0, 0, 150, 150, 150],
+                 crash_run=agg[0], seed=2, deviation={"astar-conservative": 6.0}, params={"lookahead_s": "40"})
+    os.makedirs(os.path.join(root, "broken"))
+    with open(os.path.join(root, "broken", "variant.json"), "w") as f:
+        json.dump({"name": "broken", "hypothesis": "h", "sets": ["hold_s=0"]}, f)
+    with open(os.path.join(root, "broken", "runs.csv"), "w") as f:
+        f.write("run_id,planner\n1,none\n")
+    os.makedirs(os.path.join(root, "badjson"))
+    with open(os.path.join(root, "badjson", "variant.json"), "w") as f:
+        f.write("{")
+    os.makedirs(os.path.join(root, "stray"))
+    rep = report_of(main)
+    first = rep
+    want = [
+        "| `conf-500-cons-16` | P(conflicts <= 100) = 0.01 | 1.00 (difference +0.99) | hypothesis of match "
+        "| `match`: `--set crash_rule=cell` | 0.00 (difference -0.01) | **matches** |",
+        "| `conf-500-cons-16` | P(conflicts <= 100) = 0.01 | 1.00 (difference +0.99) | hypothesis of closer "
+        "| `closer`: `--set min_start_separation_m=0` | 0.40 (difference +0.39) "
+        "| still differs, closer (off by +0.99 → +0.39) |",
+        "| `crash-500-16-worst` | survivors in the worst run = 3 | 16 (conservative 16, aggressive 16) "
+        "(difference +13 UAVs) | hypothesis of closer | `closer`: `--set min_start_separation_m=0` "
+        "| 6 (conservative 16, aggressive 6) (difference +3 UAVs) | still differs, closer (off by +13 UAVs → +3 UAVs) |",
+        "| `match`: `--set crash_rule=cell` | 16 (conservative 16, aggressive 16) (difference +13 UAVs) "
+        "| still differs, no change (off by +13 UAVs) |",
+        "| `dev-500-agg-16-p99` | deviation ratio, 99th percentile = 3.5 | 1.20 (difference -66%) | hypothesis of match "
+        "| `match`: `--set crash_rule=cell` | 1.30 (difference -63%) | still differs, about the same (off by -66% → -63%) |",
+        "| `closer`: `--set min_start_separation_m=0` | 1.20 (difference -66%) | still differs, no change (off by -66%) |",
+        "| `over-uavs`: analytic: uavs.csv's ratio of each UAV that completed | 1.20 (difference -66%) "
+        "| still differs, no change (off by -66%) |",
+        "| `dev-500-cons-16-p99` | deviation ratio, 99th percentile = 4.1 | 1.20 (difference -71%) | hypothesis of closer "
+        "| `closer`: `--set min_start_separation_m=0` | 6.00 (difference +46%) "
+        "| still differs, on the other side (off by -71% → +46%) |",
+        "- `conf-500-cons-16`: explained by `match`.",
+        "- `crash-500-16-worst`: partly: moves closer with `closer` (off by +13 UAVs → +3 UAVs); no "
+        "variant tried makes it match.",
+        "- `dev-500-cons-16-p99`: partly: goes past the thesis's value with `closer` (off by -71% → +46%), "
+        "so a weaker form of it may match; no variant tried makes it match.",
+        "- `dev-500-agg-16-p99`: unexplained: no variant tried moves it to match or closer by more than the "
+        "tolerance.",
+        "- `match` (`ablation/match/`, 60 runs; `--set crash_rule=cell`): makes `conf-500-cons-16`",
+        "- `closer` flew another grid than the main study (seed 2 vs 1); its verdicts are given all the same.",
+        "- `closer` ran with other parameters than the main study and its --set (`lookahead_s` 40 vs 35): ",
+        "- `broken` (`ablation/broken/`): its study could not be read (runs.csv: header lacks column(s) field_m, ",
+        "- `ablation/badjson/variant.json` could not be read (",
+        "- `ablation/stray/` has no variant.json: left out.",
+    ]
+    for w in want:
+        if w not in rep:
+            fail(f"ablations: report.md lacks {w!r}")
+    for unwanted in ("`broken`: ", "| `broken`", "| `stray`", "`closer`: the runs", "`min_start_separation_m` 0",
+                     "`match` ran with other"):
+        if unwanted in rep:
+            fail(f"ablations: report.md has {unwanted!r}")
+    closer = [x for x in rep.splitlines() if x.startswith("- `closer` (`ablation/closer/`")]
+    if len(closer) != 1 or "`conf-500-cons-16`" in closer[0].split("; no longer")[0].split("; every")[0]:
+        fail(f"ablations: the line of variant `closer` should not say it makes conf-500-cons-16 match: {closer}")
+    if not rep.index("### Discussion") < rep.index("### Ablations of the differences"):
+        fail("ablations: the section is not after the thesis statements' discussion")
+    if report_of(main) != first:
+        fail("ablations: report.md differs between two runs on the same input")
+
+
 def main():
     tmp = tempfile.mkdtemp(prefix="uavca-report-test-")
     try:
@@ -212,7 +390,8 @@ def main():
                         ["## Configuration", "## Tables", "## Thesis statements", "### Discussion",
                          "](figures/survival_rate.png)", "](figures/trajectories.png)", "`none`"]
                         + [ALL_COOPERATED, NONCOOP_HINT],
-                        absent=["## Planner comparison", "compare_", "## Cooperation", "cooperation_survival"])
+                        absent=["## Planner comparison", "compare_", "## Cooperation", "cooperation_survival",
+                                "### Ablations of the differences"])
         check_study(tmp, "compare", ["--compare", "--scenarios", "3"], COMPARE_FIGS,
                     ["## Configuration", "## Tables", "## Thesis statements", "### Discussion"]
                     + [f"](figures/{n}.png)" for n in COMPARE_FIGS if n.startswith("compare_")]
@@ -222,6 +401,7 @@ def main():
                                      "--uavs", "4,16", "--fields", "500", "--scenarios", "3", "--no-trace"],
                     NONCOOP_FIGS, NONCOOP_SECTIONS, absent=[ALL_COOPERATED])
         check_hand_studies(tmp)
+        check_ablations(tmp)
         # bad input: exit 2, no report written
         bad = os.path.join(tmp, "bad")
         os.makedirs(bad)
