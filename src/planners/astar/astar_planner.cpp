@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/angle.hpp"
@@ -283,17 +284,8 @@ class FlyableSpace {
   void for_each_successor(const State& s, Visit&& visit) const {
     if (s.at_goal) return;
     const Pose pose{s.position_m, s.heading_rad};
-    // Within one move of the waypoint: straight onto it, if the kinematics can turn onto it
-    // within that move.
-    const double to_goal = distance(s.position_m, goal_m_);
-    if (to_goal <= move_m_ &&
-        std::abs(wrap_pi(heading_of(goal_m_ - s.position_m) - s.heading_rad)) <= turn_rad_) {
-      const double elapsed = s.elapsed_s + to_goal / spec_.speed_mps;
-      if (!blocked(s, (s.position_m + goal_m_) * 0.5, goal_m_, elapsed)) {
-        const double heading = heading_of(goal_m_ - s.position_m);
-        visit(State{goal_m_, heading, elapsed, step_of(elapsed), goal_, true},
-              to_goal / field_.cell_m + rules_cost(s, goal_m_, elapsed, heading));
-      }
+    if (can_run_onto_goal(s)) {
+      if (const auto run = run_onto_goal(s)) visit(run->first, run->second);
     }
     for (const int turn : {0, 1, -1}) {
       const double heading = s.heading_rad + turn * turn_rad_;
@@ -344,15 +336,14 @@ class FlyableSpace {
     State s = from;
     const int moves = int(distance(s.position_m, goal_m_) / move_m_) + int(kPi / turn_rad_) + 2;
     for (int k = 0; k < moves; ++k) {
-      const double to_goal = distance(s.position_m, goal_m_);
-      const double bearing = heading_of(goal_m_ - s.position_m);
-      if (to_goal <= move_m_ && std::abs(wrap_pi(bearing - s.heading_rad)) <= turn_rad_) {
-        const double elapsed = s.elapsed_s + to_goal / spec_.speed_mps;
-        if (blocked(s, (s.position_m + goal_m_) * 0.5, goal_m_, elapsed)) return std::nullopt;
-        State goal{goal_m_, bearing, elapsed, step_of(elapsed), goal_, true, true};
-        on_move(goal, to_goal / field_.cell_m + rules_cost(s, goal_m_, elapsed, bearing));
-        return goal;
+      if (can_run_onto_goal(s)) {
+        auto run = run_onto_goal(s);
+        if (!run) return std::nullopt;
+        run->first.by_shot = true;
+        on_move(run->first, run->second);
+        return run->first;
       }
+      const double bearing = heading_of(goal_m_ - s.position_m);
       const Pose pose{s.position_m, s.heading_rad};
       const FlownTick tick = fly_tick(pose, spec_, bearing, step_s_);
       const Vec2 end = tick.pose.position;
@@ -368,6 +359,24 @@ class FlyableSpace {
       s = next;
     }
     return std::nullopt;
+  }
+
+  // Whether s is within one move of the waypoint with a heading that can turn onto it within
+  // that move: then the last move is the straight run onto it.
+  [[nodiscard]] bool can_run_onto_goal(const State& s) const {
+    return distance(s.position_m, goal_m_) <= move_m_ &&
+           std::abs(wrap_pi(heading_of(goal_m_ - s.position_m) - s.heading_rad)) <= turn_rad_;
+  }
+
+  // The straight run onto the waypoint from s (can_run_onto_goal), as the goal state and its
+  // cost; nullopt if the dangerous grids block it.
+  [[nodiscard]] std::optional<std::pair<State, double>> run_onto_goal(const State& s) const {
+    const double to_goal = distance(s.position_m, goal_m_);
+    const double elapsed = s.elapsed_s + to_goal / spec_.speed_mps;
+    if (blocked(s, (s.position_m + goal_m_) * 0.5, goal_m_, elapsed)) return std::nullopt;
+    const double heading = heading_of(goal_m_ - s.position_m);
+    return std::pair{State{goal_m_, heading, elapsed, step_of(elapsed), goal_, true},
+                     to_goal / field_.cell_m + rules_cost(s, goal_m_, elapsed, heading)};
   }
 
   // Whether the move from s through `mid` (flown halfway through it) to `end`, ending at
