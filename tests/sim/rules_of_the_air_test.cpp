@@ -4,8 +4,8 @@
 // converging, the UAV that has the other on its right gives way and turns right, behind it;
 // overtaking (approaching from within 70 degrees of the other's tail), the overtaking UAV
 // passes to the right. The UAV that stands on never turns left first. From the trace's samples:
-// the first turn, the least distance between the two (chord by chord, tick by tick), and the
-// heading's whole swing (no loops: never more than 270 degrees).
+// the least distance between the two (chord by chord, tick by tick), the first turn before it,
+// and the heading's whole swing (no loops: never more than 270 degrees).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -74,44 +74,48 @@ Role role_of(const UavMission& self, const UavMission& other) {
 }
 
 struct Flown {
-  double first_turn_deg = 0.0;  // signed (clockwise positive) heading change first past 10 deg
-  double swing_deg = 0.0;       // max - min of the unwrapped heading
+  // Signed (clockwise positive) heading change first past 10 deg, before the closest approach:
+  // the turn of the encounter (later turns fly the UAV back onto its waypoint).
+  double first_turn_deg = 0.0;
+  double swing_deg = 0.0;  // max - min of the unwrapped heading, over the whole flight
 };
 
-Flown flown_of(const std::vector<TraceSample>& samples) {
+Flown flown_of(const std::vector<TraceSample>& samples, std::size_t closest_tick) {
   Flown f;
   double unwrapped = 0.0, low = 0.0, high = 0.0;
   for (std::size_t k = 1; k < samples.size(); ++k) {
     unwrapped += rad_to_deg(wrap_pi(samples[k].heading_rad - samples[k - 1].heading_rad));
     low = std::min(low, unwrapped);
     high = std::max(high, unwrapped);
-    if (f.first_turn_deg == 0.0 && std::abs(unwrapped) > 10.0) f.first_turn_deg = unwrapped;
+    if (k <= closest_tick && f.first_turn_deg == 0.0 && std::abs(unwrapped) > 10.0) {
+      f.first_turn_deg = unwrapped;
+    }
   }
   f.swing_deg = high - low;
   return f;
 }
 
+struct Closest {
+  double distance_m;
+  std::size_t tick;  // the tick whose chord holds it
+};
+
 // Least distance of two sampled tracks, each tick's motion a straight chord at constant speed.
-double least_distance(const std::vector<TraceSample>& a, const std::vector<TraceSample>& b) {
-  double least = distance(a[0].position_m, b[0].position_m);
+Closest closest_approach(const std::vector<TraceSample>& a, const std::vector<TraceSample>& b) {
+  Closest c{distance(a[0].position_m, b[0].position_m), 0};
   const std::size_t n = std::min(a.size(), b.size());
   for (std::size_t k = 1; k < n; ++k) {
-    least = std::min(least,
-                     testing_support::chord_least_distance(a[k - 1].position_m, a[k].position_m,
-                                                           b[k - 1].position_m, b[k].position_m));
+    const double d = testing_support::chord_least_distance(a[k - 1].position_m, a[k].position_m,
+                                                           b[k - 1].position_m, b[k].position_m);
+    if (d < c.distance_m) c = {d, k};
   }
-  return least;
+  return c;
 }
 
 class RulesOfTheAir : public testing::TestWithParam<Encounter> {};
 
 TEST_P(RulesOfTheAir, GiveWayToTheRightAndNoLoops) {
   const Encounter& e = GetParam();
-  if (e.heuristic == "conservative" && e.g.relative_heading_deg == 315.0) {
-    // Converging from the right rear at 45 degrees, 92 m apart at the start: the give-way UAV
-    // turns left and flies beside the other instead of passing behind it. Open in issue 17.
-    GTEST_SKIP() << "known to fail: the conservative give-way UAV turns left and flies abreast";
-  }
   const UavMission own = on_course("own", 90.0, e.g.own_speed_mps);
   const UavMission intruder =
       on_course("intruder", 90.0 + e.g.relative_heading_deg, e.g.intruder_speed_mps);
@@ -125,13 +129,14 @@ TEST_P(RulesOfTheAir, GiveWayToTheRightAndNoLoops) {
       simulate(s, preset, find_planner(planner)->configure(flyable), {planner, true});
   ASSERT_TRUE(out.trace);
   const auto& samples = out.trace->samples;
-  EXPECT_GT(least_distance(samples[0], samples[1]), preset.sim.crash_distance_m);
+  const Closest closest = closest_approach(samples[0], samples[1]);
+  EXPECT_GT(closest.distance_m, preset.sim.crash_distance_m);
   EXPECT_EQ(out.metrics.crashes, 0);
   EXPECT_EQ(out.metrics.missions_completed, 2);
   const UavMission* uavs[2] = {&own, &intruder};
   for (int i = 0; i < 2; ++i) {
     const Role role = role_of(*uavs[i], *uavs[1 - i]);
-    const Flown f = flown_of(samples[i]);
+    const Flown f = flown_of(samples[i], closest.tick);
     const std::string who =
         uavs[i]->id + (role == Role::kGiveWay ? " (gives way)" : " (stands on)");
     if (role == Role::kGiveWay) {

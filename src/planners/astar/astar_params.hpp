@@ -24,7 +24,8 @@ struct AstarParams {
   // intruder on its right (a left turn, crossing ahead) costs more than one keeping it left.
   double right_of_way_gain = 1.5;
   // The flyable form's rules of the air: a UAV standing on for an intruder treats a heading
-  // more than this left of its start as a left turn (half a move's turn at 22 deg/s).
+  // more than this left of its start, and left of its waypoint's bearing, as a left turn (half
+  // a move's turn at 22 deg/s).
   double stand_on_left_rad = 0.19;
   // Within this of a boundary between the rules' sectors a UAV gives way rather than stand on
   // (planners/astar/right_of_way.hpp): 10 degrees.
@@ -68,9 +69,9 @@ struct AstarParams {
   // at the turn-rate limit: what the UAV's kinematics fly, so a plan is flyable as planned.
   int motion = 0;
   // The flyable form's rules of the air (planners/astar/right_of_way.hpp): 0 = off, every
-  // intruder only kept clear of by the thesis's factors; 1 = on. Off until their price in dense
-  // traffic is cut: among 16 UAVs in 500 m they raise the aggressive search's fallbacks from
-  // 2.5 % to 61 % of plans (issue 17).
+  // intruder only kept clear of by the thesis's factors; 1 = on. Off until their effect on the
+  // aggressive search in dense traffic is understood: among 16 UAVs in 500 m its deviation
+  // ratio rises from 1.33 to 3.97 under them (the conservative one's falls, 2.42 to 1.97).
   int rules_of_the_air = 0;
   // Which dangerous grids (planners/astar/danger_grid.hpp): 0 = `cell`, the thesis's (the
   // predicted cell at the arrival step, and swaps); 1 = `swept`, every moment of every move.

@@ -55,7 +55,8 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
         .real("danger_clearance_m", &AstarParams::danger_clearance_m, "m", 0, 1e4,
               "swept rule: no move comes closer than this to an intruder's predicted position")
         .real("stand_on_left_rad", &AstarParams::stand_on_left_rad, "rad", 0, 3.15,
-              "flyable form: standing on, a heading this far left of the start is a left turn")
+              "flyable form: standing on, a heading this far left of the start (and left of the "
+              "waypoint) is a left turn")
         .real("duty_margin_rad", &AstarParams::duty_margin_rad, "rad", 0, 1.5,
               "flyable form: this near a boundary of the rules' sectors, give way")
         .real("stand_on_clearance_m", &AstarParams::stand_on_clearance_m, "m", 0, 1e4,
@@ -271,7 +272,7 @@ class FlyableSpace {
   [[nodiscard]] double heuristic(const State& s) const {
     const auto intruders = danger_.at(s.step);
     const Vec2 velocity = heading_unit(s.heading_rad) * spec_.speed_mps;
-    const double left = -wrap_pi(s.heading_rad - start_heading_rad_);
+    const double left = left_turn_rad(s.position_m, s.heading_rad);
     return kind_ == HeuristicKind::kConservative
                ? conservative_heuristic(s.cell, velocity, left, goal_, intruders, duties_, params_)
                : aggressive_heuristic(s.cell, velocity, left, goal_, intruders, duties_, cells_,
@@ -300,12 +301,10 @@ class FlyableSpace {
       visit(State{end, wrap_two_pi(heading), elapsed, s.step + 1, cell, false},
             move_cells_ + rules_cost(s, end, elapsed, heading));
     }
-    // Not with the rules of the air switched on: the guidance's pursuit of the waypoint knows
-    // no side to pass on, and with it 6 of the 15 two-UAV geometries of the rules' test looped
-    // with the aggressive heuristic (2 with the conservative, when tried only in searches
-    // with no duty of the rules).
-    if (params_.rules_of_the_air == 0 && params_.shot_every_steps > 0 &&
-        ++expanded_ > std::size_t(params_.shot_after_nodes) &&
+    // Under the rules of the air too, each of its moves priced by them (rules_cost): without
+    // it the search under the rules ran out of budget in 36 % (conservative) and 57 %
+    // (aggressive) of the plans among 16 UAVs in 500 m.
+    if (params_.shot_every_steps > 0 && ++expanded_ > std::size_t(params_.shot_after_nodes) &&
         s.step % params_.shot_every_steps == 0 && distance(s.position_m, goal_m_) > move_m_) {
       double cost = 0.0;
       if (const auto goal = shot(s, [&](const State&, double c) { cost += c; })) {
@@ -390,12 +389,23 @@ class FlyableSpace {
     return danger_.move_blocked(s.cell, s.step, field_.cell_of(end), step_of(end_s));
   }
 
+  // How far a heading at `position` has turned left, for a UAV that stands on: left of the
+  // plan's start heading, but no farther left than the waypoint's bearing from there counts
+  // beyond stand_on_left_rad. Standing on is holding course to the waypoint: measured from the
+  // start heading alone, a UAV that had turned right (for an intruder it kept clear of, or
+  // one that had passed) could turn back to its waypoint only by swinging wide or looping.
+  [[nodiscard]] double left_turn_rad(Vec2 position, double heading) const {
+    const double of_start = -wrap_pi(heading - start_heading_rad_);
+    const double of_waypoint = -wrap_pi(heading - heading_of(goal_m_ - position));
+    return std::min(of_start, of_waypoint + params_.stand_on_left_rad);
+  }
+
   // What the rules of the air add to a move's cost (in cells): for every intruder it gives way
   // to, rules_cells_per_m for each metre the move goes the wrong way round it; while it stands
   // on for one, the same for each radian its heading is left of the plan's
-  // start beyond stand_on_left_rad, times a move's length. In the cost, not the heuristic: the
-  // heuristic's factors multiply distances far larger than any one move, so a side priced there is
-  // outweighed by how near a node is.
+  // start beyond stand_on_left_rad (left_turn_rad), times a move's length. In the cost, not the
+  // heuristic: the heuristic's factors multiply distances far larger than any one move, so a side
+  // priced there is outweighed by how near a node is.
   [[nodiscard]] double rules_cost(const State& s, Vec2 end, double end_s, double heading) const {
     if (!ruled_) return 0.0;
     double wrong_m = 0.0;
@@ -410,8 +420,7 @@ class FlyableSpace {
       }
     }
     if (standing_on) {
-      const double left_rad = -wrap_pi(heading - start_heading_rad_);
-      wrong_m += std::max(0.0, left_rad - params_.stand_on_left_rad) * move_m_;
+      wrong_m += std::max(0.0, left_turn_rad(end, heading) - params_.stand_on_left_rad) * move_m_;
     }
     return params_.rules_cells_per_m * wrong_m;
   }

@@ -45,9 +45,9 @@ double aggressive_heuristic(Cell node, Vec2 velocity, double left_of_start_rad, 
   double rules = 0.0;
   for (std::size_t i = 0; i < intruders.size(); ++i) {
     const auto& intruder = intruders[i];
+    const Duty duty = duty_of(duties, i);
     spread += std::min<double>(manhattan_cells(intruder.cell, node), params.aggressive_reach_cells);
     const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
-    const Duty duty = duty_of(duties, i);
     if (duty == Duty::kKeepClear) {  // the thesis's tie-break
       if (dot(rel, intruder.velocity_mps) < 0.0 && cross(velocity, rel) < 0.0) {
         rules += params.aggressive_tie_break;
@@ -62,7 +62,7 @@ double aggressive_heuristic(Cell node, Vec2 velocity, double left_of_start_rad, 
       continue;
     }
     const double scale = norm(rel) * norm(velocity);
-    if (scale == 0.0 || dot(velocity, rel) <= 0.0) continue;  // abaft the beam: no side
+    if (scale == 0.0) continue;  // abaft the beam as well: still closing (duty_gain)
     const double sn = cross(velocity, rel) / scale;
     rules += params.aggressive_right_of_way_cells * 0.5 * (1.0 - sn);
   }

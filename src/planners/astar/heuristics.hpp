@@ -81,8 +81,9 @@ namespace uavca {
     return left_of_start_rad > params.stand_on_left_rad ? wrong : params.retreat_gain;
   }
   const double d = norm(rel);
-  // Abaft the move's beam the intruder is being left behind: no side to pass it on.
-  if (d == 0.0 || dot(dir, rel) <= 0.0) return params.retreat_gain;
+  // Abaft the move's beam too: the two still close (above), so this UAV is crossing ahead of
+  // it or racing it, and only a turn that puts it on the left ends that.
+  if (d == 0.0) return params.retreat_gain;
   const double sn = cross(dir, rel) / d;  // +1: on the left, -1: on the right
   return params.retreat_gain + (wrong - params.retreat_gain) * 0.5 * (1.0 - sn);
 }
