@@ -61,8 +61,9 @@ std::vector<Encounter> make_encounters(double field_m, int intruders, bool conve
 }
 
 void run_replans(benchmark::State& state, const char* planner,
-                 const std::vector<Encounter>& encounters) {
-  const auto factory = find_planner(planner)->configure({});
+                 const std::vector<Encounter>& encounters,
+                 const std::vector<ParamOverride>& overrides = {}) {
+  const auto factory = find_planner(planner)->configure(overrides);
   auto p = factory();
   std::size_t i = 0;
   std::int64_t nodes = 0, fallbacks = 0;
@@ -108,6 +109,13 @@ void BM_Decision(benchmark::State& state, const char* planner) {
   run_replans(state, planner, make_encounters(500.0, int(state.range(0)) - 1, false));
 }
 
+// The same decision of the A* searches in the form the comparison flies (`--preset compare`):
+// flyable moves, swept dangerous grids.
+void BM_DecisionFlyable(benchmark::State& state, const char* planner) {
+  run_replans(state, planner, make_encounters(500.0, int(state.range(0)) - 1, false),
+              {{"motion", "flyable"}, {"danger_model", "swept"}});
+}
+
 // The reactive planners against crowds far beyond a thesis scenario: 2 to 1,000 UAVs, all in the
 // alert range, to show how a decision scales with the neighbours it must sort through.
 void scaling_args(benchmark::internal::Benchmark* b) {
@@ -134,6 +142,9 @@ BENCHMARK_CAPTURE(BM_AstarReplan, aggressive, "astar-aggressive")->Apply(replan_
 BENCHMARK_CAPTURE(BM_Decision, astar_conservative, "astar-conservative")->Apply(decision_args);
 BENCHMARK_CAPTURE(BM_Decision, astar_aggressive, "astar-aggressive")->Apply(decision_args);
 BENCHMARK_CAPTURE(BM_Decision, astar_adaptive, "astar-adaptive")->Apply(decision_args);
+BENCHMARK_CAPTURE(BM_DecisionFlyable, astar_conservative, "astar-conservative")
+    ->Apply(decision_args);
+BENCHMARK_CAPTURE(BM_DecisionFlyable, astar_aggressive, "astar-aggressive")->Apply(decision_args);
 BENCHMARK_CAPTURE(BM_Decision, milp, "milp")->Apply(decision_args);
 BENCHMARK_CAPTURE(BM_Decision, apf, "apf")->Apply(decision_args);
 BENCHMARK_CAPTURE(BM_Decision, force_field, "force-field")->Apply(decision_args);

@@ -44,6 +44,12 @@ struct AstarParams {
   // of flight), within rules_range_m of it (the whole of the thesis's 500 m field).
   double rules_cells_per_m = 10.0;
   double rules_range_m = 1000.0;
+  // The same price with the aggressive heuristic, whose H falls by one per cell flown toward
+  // the goal where the conservative one's falls by alpha per intruder: at 10 it dwarfs H; among 16
+  // UAVs in 500 m a UAV giving way to several at once detoured 3 times its route (deviation ratio
+  // 3.97, against 2.30 at 1 and 1.33 with the rules off). At 1 the conservative heuristic
+  // loses 4 of the 15 two-UAV geometries of the rules' test (it loops, or turns left).
+  double aggressive_rules_cells_per_m = 1.0;
   // Aggressive heuristic, Eq. 3.5 as SPEC 4 corrects it: weight of the danger sum against the
   // goal distance ("about 1:1", thesis ch. 5).
   double aggressive_k = 1.0;

@@ -31,7 +31,10 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
           .real("behind_gain", &AstarParams::behind_gain, "", 0, 1e6,
                 "factor on alpha_i, beta_i: node behind the intruder")
           .real("right_of_way_gain", &AstarParams::right_of_way_gain, "", 0, 1e6,
-                "extra factor when crossing ahead with the intruder on the right");
+                "extra factor when crossing ahead with the intruder on the right")
+          .real("rules_cells_per_m", &AstarParams::rules_cells_per_m, "cells/m", 0, 1e6,
+                "flyable form: cost of each metre flown the wrong way round a give-way "
+                "intruder");
     } else {
       p.real("aggressive_k", &AstarParams::aggressive_k, "", 0, 1e6,
              "Eq. 3.5 weight of the intruder-distance sum against the goal distance")
@@ -42,7 +45,11 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
           .real("aggressive_tie_break", &AstarParams::aggressive_tie_break, "", 0, 1e6,
                 "added per intruder ahead on the right: breaks mirror-image ties")
           .real("aggressive_right_of_way_cells", &AstarParams::aggressive_right_of_way_cells,
-                "cells", 0, 1e6, "flyable form: added for passing an intruder on the wrong side");
+                "cells", 0, 1e6, "flyable form: added for passing an intruder on the wrong side")
+          .real("aggressive_rules_cells_per_m", &AstarParams::aggressive_rules_cells_per_m,
+                "cells/m", 0, 1e6,
+                "flyable form: cost of each metre flown the wrong way round a give-way "
+                "intruder");
     }
     p.choice("motion", &AstarParams::motion, {"grid", "flyable"},
              "moves: the thesis's 8-heading cell grid, or decision steps flown at the turn rate")
@@ -61,8 +68,6 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
               "flyable form: this near a boundary of the rules' sectors, give way")
         .real("stand_on_clearance_m", &AstarParams::stand_on_clearance_m, "m", 0, 1e4,
               "flyable form: clearance kept from a cooperative intruder this UAV stands on for")
-        .real("rules_cells_per_m", &AstarParams::rules_cells_per_m, "cells/m", 0, 1e6,
-              "flyable form: cost of each metre flown the wrong way round a give-way intruder")
         .real("rules_range_m", &AstarParams::rules_range_m, "m", 0, 1e5,
               "flyable form: the wrong way round an intruder costs only within this range")
         .real("rules_miss_m", &AstarParams::rules_miss_m, "m", 0, 1e5,
@@ -401,7 +406,8 @@ class FlyableSpace {
   }
 
   // What the rules of the air add to a move's cost (in cells): for every intruder it gives way
-  // to, rules_cells_per_m for each metre the move goes the wrong way round it; while it stands
+  // to, rules_cells_per_m (aggressive_rules_cells_per_m) for each metre the move goes the wrong
+  // way round it; while it stands
   // on for one, the same for each radian its heading is left of the plan's
   // start beyond stand_on_left_rad (left_turn_rad), times a move's length. In the cost, not the
   // heuristic: the heuristic's factors multiply distances far larger than any one move, so a side
@@ -422,7 +428,9 @@ class FlyableSpace {
     if (standing_on) {
       wrong_m += std::max(0.0, left_turn_rad(end, heading) - params_.stand_on_left_rad) * move_m_;
     }
-    return params_.rules_cells_per_m * wrong_m;
+    return (kind_ == HeuristicKind::kConservative ? params_.rules_cells_per_m
+                                                  : params_.aggressive_rules_cells_per_m) *
+           wrong_m;
   }
 
   std::span<const Track> intruders_;
