@@ -93,10 +93,10 @@ struct AstarParams {
   // path along the edge cannot be flown without leaving the field (turn radius 13 m).
   int edge_margin_cells = 3;
   // Expanded nodes before the search gives up and the UAV falls back to the most promising
-  // partial path. 1500 nodes is about 1 ms of search on the 2-core reference machine, the real-
-  // time bound of a 1 s decision step with 16 UAVs deciding (the grid form; BM_DecisionFlyable
-  // times the flyable one); over the thesis scenarios a larger
-  // budget (5000) changed no survival rate beyond noise.
+  // partial path. 1500 nodes is about 1 ms of the grid form's search on the 2-core reference
+  // machine, the real-time bound of a 1 s decision step with 16 UAVs deciding (the flyable
+  // form's moves cost more: BM_DecisionFlyable); over the thesis scenarios a larger budget
+  // (5000) changed no survival rate beyond noise.
   int node_budget = 1500;
   // The flyable form's analytic expansion (hybrid A*'s shot at the goal): from every node at a
   // decision step that is a multiple of this, the UAV's own guidance flown onto the waypoint is
