@@ -203,6 +203,7 @@ class SpaceTimeGrid {
   double step_s_;
   double speed_mps_;
   HeuristicKind kind_;
+  double rules_price_;  // cells a metre the wrong way round (the heuristic's own)
   const AstarParams& params_;
   int cells_;
   EdgeMargin edges_;
@@ -251,6 +252,8 @@ class FlyableSpace {
         move_cells_(move_m_ / field.cell_m),
         turn_rad_(spec.max_turn_rate_rad_s * step_s),
         kind_(kind),
+        rules_price_(kind == HeuristicKind::kConservative ? params.rules_cells_per_m
+                                                          : params.aggressive_rules_cells_per_m),
         params_(params),
         cells_(field.cells_per_side()),
         edges_(field, goal_, params.edge_margin_cells) {}
@@ -277,7 +280,8 @@ class FlyableSpace {
   [[nodiscard]] double heuristic(const State& s) const {
     const auto intruders = danger_.at(s.step);
     const Vec2 velocity = heading_unit(s.heading_rad) * spec_.speed_mps;
-    const double left = left_turn_rad(s.position_m, s.heading_rad);
+    // Only a UAV that stands on reads how far left it has turned.
+    const double left = ruled_ ? left_turn_rad(s.position_m, s.heading_rad) : 0.0;
     return kind_ == HeuristicKind::kConservative
                ? conservative_heuristic(s.cell, velocity, left, goal_, intruders, duties_, params_)
                : aggressive_heuristic(s.cell, velocity, left, goal_, intruders, duties_, cells_,
@@ -406,12 +410,11 @@ class FlyableSpace {
   }
 
   // What the rules of the air add to a move's cost (in cells): for every intruder it gives way
-  // to, rules_cells_per_m (aggressive_rules_cells_per_m) for each metre the move goes the wrong
-  // way round it; while it stands
-  // on for one, the same for each radian its heading is left of the plan's
-  // start beyond stand_on_left_rad (left_turn_rad), times a move's length. In the cost, not the
-  // heuristic: the heuristic's factors multiply distances far larger than any one move, so a side
-  // priced there is outweighed by how near a node is.
+  // to, rules_price_ for each metre the move goes the wrong way round it; while it stands on
+  // for one, the same for each radian its heading has turned left (left_turn_rad) beyond
+  // stand_on_left_rad, times a move's length. In the cost, not the heuristic: the heuristic's
+  // factors multiply distances far larger than any one move, so a side priced there is
+  // outweighed by how near a node is.
   [[nodiscard]] double rules_cost(const State& s, Vec2 end, double end_s, double heading) const {
     if (!ruled_) return 0.0;
     double wrong_m = 0.0;
@@ -428,9 +431,7 @@ class FlyableSpace {
     if (standing_on) {
       wrong_m += std::max(0.0, left_turn_rad(end, heading) - params_.stand_on_left_rad) * move_m_;
     }
-    return (kind_ == HeuristicKind::kConservative ? params_.rules_cells_per_m
-                                                  : params_.aggressive_rules_cells_per_m) *
-           wrong_m;
+    return rules_price_ * wrong_m;
   }
 
   std::span<const Track> intruders_;
@@ -447,6 +448,7 @@ class FlyableSpace {
   double move_cells_;
   double turn_rad_;
   HeuristicKind kind_;
+  double rules_price_;  // cells a metre the wrong way round (the heuristic's own)
   const AstarParams& params_;
   int cells_;
   EdgeMargin edges_;

@@ -45,9 +45,9 @@ double aggressive_heuristic(Cell node, Vec2 velocity, double left_of_start_rad, 
   double rules = 0.0;
   for (std::size_t i = 0; i < intruders.size(); ++i) {
     const auto& intruder = intruders[i];
-    const Duty duty = duty_of(duties, i);
     spread += std::min<double>(manhattan_cells(intruder.cell, node), params.aggressive_reach_cells);
     const Vec2 rel{double(intruder.cell.ix - node.ix), double(intruder.cell.iy - node.iy)};
+    const Duty duty = duty_of(duties, i);
     if (duty == Duty::kKeepClear) {  // the thesis's tie-break
       if (dot(rel, intruder.velocity_mps) < 0.0 && cross(velocity, rel) < 0.0) {
         rules += params.aggressive_tie_break;
