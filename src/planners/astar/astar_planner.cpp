@@ -203,7 +203,6 @@ class SpaceTimeGrid {
   double step_s_;
   double speed_mps_;
   HeuristicKind kind_;
-  double rules_price_;  // cells a metre the wrong way round (the heuristic's own)
   const AstarParams& params_;
   int cells_;
   EdgeMargin edges_;
