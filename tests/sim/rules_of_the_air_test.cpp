@@ -15,6 +15,7 @@
 #include "core/angle.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
+#include "study/study_spec.hpp"
 #include "support/segment_distance.hpp"
 
 namespace uavca {
@@ -168,6 +169,44 @@ INSTANTIATE_TEST_SUITE_P(BothHeuristics, RulesOfTheAir, testing::ValuesIn(encoun
                                   std::to_string(int(g.relative_heading_deg)) + "_" +
                                   std::to_string(int(g.own_speed_mps)) + "_" +
                                   std::to_string(int(g.intruder_speed_mps));
+                         });
+
+// Two UAVs of the comparison's own draw (500 m, 2 UAVs; the study seed 1's scenarios 2 and 6)
+// that meet while one of them turns onto its next leg: with the rules on both gave their duty
+// its due and still collided, when a UAV standing on kept only 5 m from the other's
+// constant-velocity prediction, which its own turn left behind.
+struct StudyEncounter {
+  std::string heuristic;
+  int scenario;
+};
+
+void PrintTo(const StudyEncounter& e, std::ostream* os) {
+  *os << e.heuristic << ", scenario " << e.scenario;
+}
+
+class RulesOfTheAirOnTheStudysDraw : public testing::TestWithParam<StudyEncounter> {};
+
+TEST_P(RulesOfTheAirOnTheStudysDraw, AStandOnUavTurningOntoItsNextLegIsKeptClearOf) {
+  const StudyEncounter& e = GetParam();
+  const Preset preset = preset_by_name("compare");
+  const Scenario s = study_scenario(preset, 500.0, 2, scenario_seed(1, e.scenario));
+  const std::string planner = "astar-" + e.heuristic;
+  std::vector<ParamOverride> form = preset.planner_defaults;
+  form.push_back({"rules_of_the_air", "on"});
+  const RunOutput out =
+      simulate(s, preset, find_planner(planner)->configure(form), {planner, true});
+  ASSERT_TRUE(out.trace);
+  const Closest closest = closest_approach(out.trace->samples[0], out.trace->samples[1]);
+  EXPECT_GT(closest.distance_m, preset.sim.crash_distance_m);
+  EXPECT_EQ(out.metrics.crashes, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(TheCrashesThatWere, RulesOfTheAirOnTheStudysDraw,
+                         testing::Values(StudyEncounter{"conservative", 2},
+                                         StudyEncounter{"aggressive", 6}),
+                         [](const testing::TestParamInfo<StudyEncounter>& info) {
+                           return info.param.heuristic + "_scenario" +
+                                  std::to_string(info.param.scenario);
                          });
 
 }  // namespace

@@ -30,9 +30,6 @@ struct AstarParams {
   // Within this of a boundary between the rules' sectors a UAV gives way rather than stand on
   // (planners/astar/right_of_way.hpp): 10 degrees.
   double duty_margin_rad = 0.1745;
-  // A cooperative intruder it stands on for gives way with the full clearance from this UAV's
-  // prediction (which holds while it stands on): this UAV keeps only this much from it.
-  double stand_on_clearance_m = 5.0;
   // A duty is held while the intruder stays in this UAV's requests; one missing from them for
   // longer than this starts a new encounter.
   double duty_memory_s = 5.0;

@@ -66,8 +66,6 @@ const ParamTable<AstarParams>& AstarParams::table(HeuristicKind kind) {
               "waypoint) is a left turn")
         .real("duty_margin_rad", &AstarParams::duty_margin_rad, "rad", 0, 1.5,
               "flyable form: this near a boundary of the rules' sectors, give way")
-        .real("stand_on_clearance_m", &AstarParams::stand_on_clearance_m, "m", 0, 1e4,
-              "flyable form: clearance kept from a cooperative intruder this UAV stands on for")
         .real("rules_range_m", &AstarParams::rules_range_m, "m", 0, 1e5,
               "flyable form: the wrong way round an intruder costs only within this range")
         .real("rules_miss_m", &AstarParams::rules_miss_m, "m", 0, 1e5,
@@ -548,17 +546,13 @@ std::vector<Duty> AstarPlanner::duties_of(const PlanRequest& request) {
 }
 
 PlanResult AstarPlanner::plan_flyable(const PlanRequest& request, const DangerRule& rule) {
-  // The rules of the air: a cooperative intruder this UAV stands on for gives way to it with
-  // the full clearance from this UAV's prediction (which holds while this UAV stands on), so
-  // this UAV keeps only stand_on_clearance_m from it; the others are avoided with the full
-  // clearance, each on the side its duty says.
+  // The rules of the air: every intruder is kept the full clearance from, each passed on the
+  // side this UAV's duty toward it says. One it stands on for is kept clear as fully as the
+  // rest: the other gives way from a prediction of constant velocity, which a UAV that turns
+  // onto its next leg, or round a third, does not hold to (with 5 m toward it, two UAVs
+  // that both obeyed the rules collided, 1 run in 100 with just two of them).
   std::vector<Duty> duties = duties_of(request);
-  std::vector<double> clearances;
-  for (const Duty d : duties) {
-    clearances.push_back(d == Duty::kStandOn ? params_.stand_on_clearance_m : rule.clearance_m);
-  }
-  const DangerGrid danger(*request.field, request.intruders, request.step_s, rule,
-                          std::move(clearances));
+  const DangerGrid danger(*request.field, request.intruders, request.step_s, rule);
   const FlyableSpace space(*request.field, danger, request.goal_m, request.step_s, request.spec,
                            kind_, params_, request.intruders, std::move(duties),
                            request.own.heading_rad);

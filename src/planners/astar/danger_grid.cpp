@@ -3,22 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <utility>
 
 namespace uavca {
 
 DangerGrid::DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
                        const DangerRule& rule)
-    : DangerGrid(field, intruders, step_s, rule,
-                 std::vector<double>(intruders.size(), rule.clearance_m)) {}
-
-DangerGrid::DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
-                       const DangerRule& rule, std::vector<double> clearances_m)
-    : field_(field),
-      intruders_(intruders.begin(), intruders.end()),
-      step_s_(step_s),
-      rule_(rule),
-      clearances_m_(std::move(clearances_m)) {}
+    : field_(field), intruders_(intruders.begin(), intruders.end()), step_s_(step_s), rule_(rule) {}
 
 Vec2 DangerGrid::position_at(std::size_t i, int step) const {
   return intruders_[i].position_m + intruders_[i].velocity_mps * (step * step_s_);
@@ -41,13 +31,13 @@ std::vector<Cell> DangerGrid::blocked_cells(int step) const {
   std::vector<Cell> cells;
   if (rule_.model == DangerModel::kSwept) {
     for (std::size_t i = 0; i < intruders_.size(); ++i) {
-      const int reach = int(std::ceil(clearances_m_[i] / field_.cell_m));
+      const int reach = int(std::ceil(rule_.clearance_m / field_.cell_m));
       const Vec2 p = position_at(i, step);
       const Cell at = field_.cell_of(p);
       for (int dx = -reach; dx <= reach; ++dx) {
         for (int dy = -reach; dy <= reach; ++dy) {
           const Cell c{at.ix + dx, at.iy + dy};
-          if (field_.in_grid(c) && distance(field_.center_of(c), p) < clearances_m_[i]) {
+          if (field_.in_grid(c) && distance(field_.center_of(c), p) < rule_.clearance_m) {
             cells.push_back(c);
           }
         }
@@ -92,7 +82,7 @@ bool DangerGrid::sweep_blocked(Vec2 from_m, double from_s, Vec2 to_m, double to_
     const double s = std::clamp(closest_approach(own, intruder).tau_s, 0.0, duration_s);
     const Vec2 apart =
         intruder.position_m + intruder.velocity_mps * s - (own.position_m + own.velocity_mps * s);
-    if (norm(apart) < clearances_m_[i]) return true;
+    if (norm(apart) < rule_.clearance_m) return true;
   }
   return false;
 }

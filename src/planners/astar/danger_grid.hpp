@@ -36,9 +36,6 @@ class DangerGrid {
  public:
   DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
              const DangerRule& rule);
-  // The swept rule with a clearance of its own for each intruder (in `intruders`' order).
-  DangerGrid(const Field& field, std::span<const Track> intruders, double step_s,
-             const DangerRule& rule, std::vector<double> clearances_m);
 
   // Every intruder at `step`. A cell may lie outside the grid: an intruder predicted to have
   // left the field still counts in the heuristics (were it dropped, H would fall by its whole
@@ -71,7 +68,6 @@ class DangerGrid {
   std::vector<Track> intruders_;
   double step_s_;
   DangerRule rule_;
-  std::vector<double> clearances_m_;  // one per intruder
   // Every intruder at each step reached so far, one step after another: one allocation that
   // grows, not one per step (those were a tenth of a re-plan's time).
   mutable std::vector<IntruderAtStep> by_step_;
