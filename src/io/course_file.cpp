@@ -1,6 +1,5 @@
 #include "io/course_file.hpp"
 
-#include <GeographicLib/LocalCartesian.hpp>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "core/params.hpp"
+#include "io/course_geodesy.hpp"
 #include "io/geo_frame.hpp"
 #include "io/scenario_json.hpp"
 
@@ -174,12 +174,12 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
   }
   course.north_west_lat_deg = corner->lat_deg;
   course.north_west_lon_deg = corner->lon_deg;
-  const GeoFrame frame({corner->lat_deg, corner->lon_deg});
+  const CourseGeodesy geodesy({corner->lat_deg, corner->lon_deg});
   std::vector<std::vector<Vec2>> local(planes.size());  // x east, y north of the corner
   double extent_m = 0.0;
   for (std::size_t i = 0; i < planes.size(); ++i) {
     for (const auto& p : planes[i].points) {
-      const Vec2 q = frame.to_local({p.lat_deg, p.lon_deg});
+      const Vec2 q = geodesy.to_local({p.lat_deg, p.lon_deg});
       local[i].push_back(q);
       extent_m = std::max({extent_m, q.x, -q.y});
     }
@@ -188,23 +188,20 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
   const double field_m = size_m ? *size_m : std::max(extent_m, defaults.cell_m);
   course.scenario.field = {field_m, defaults.cell_m};
   check_field_limits(course.scenario.field, std::string(source) + ": field");
-  // The tangent plane bends away from the meridians and parallels by micrometres over a field:
-  // a bounding-box point is kept in the field within a millimetre.
-  constexpr double kSlack_m = 1e-3;
   for (std::size_t i = 0; i < planes.size(); ++i) {
     UavMission m;
     m.id = std::to_string(i);
     m.spec = defaults.uav_spec();
     for (std::size_t k = 0; k < local[i].size(); ++k) {
       Vec2 p{local[i][k].x, field_m + local[i][k].y};
-      if (!size_m) p = {std::clamp(p.x, 0.0, field_m), std::clamp(p.y, 0.0, field_m)};
-      if (p.x < -kSlack_m || p.y < -kSlack_m || p.x > field_m + kSlack_m ||
-          p.y > field_m + kSlack_m) {
+      if (p.x < -kCourseEdgeTolerance_m || p.y < -kCourseEdgeTolerance_m ||
+          p.x > field_m + kCourseEdgeTolerance_m || p.y > field_m + kCourseEdgeTolerance_m) {
         char where[96];
         std::snprintf(where, sizeof where, "(%.1f, %.1f) m", p.x, p.y);
         reader.fail(planes[i].points[k].line,
                     std::string("point ") + where + " is outside the field (0 to " +
-                        format_number(field_m) + " m from its south-west corner)");
+                        format_number(field_m) + " m from its south-west corner, " +
+                        format_number(kCourseEdgeTolerance_m) + " m allowed beyond an edge)");
       }
       p = {std::clamp(p.x, 0.0, field_m), std::clamp(p.y, 0.0, field_m)};
       if (k == 0) {
@@ -221,8 +218,8 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
 std::string course_to_text(const Scenario& scenario, GeoOrigin south_west, double altitude_m) {
   const double size_m = scenario.field.size_m;
   const LatLon corner = GeoFrame(south_west).to_geodetic({0.0, size_m});
-  // The reader's frame: tangent at the north-west corner, which is local (0, size).
-  const GeoFrame frame({corner.lat_deg, corner.lon_deg}, {0.0, size_m});
+  // The reader's geodesy, from the north-west corner, which is local (0, size).
+  const CourseGeodesy geodesy(corner);
   char size_text[32];
   const auto r = std::to_chars(size_text, size_text + sizeof size_text, size_m);
   std::string out = "# AU_UAV_ROS course, written by uavca\n";
@@ -237,7 +234,7 @@ std::string course_to_text(const Scenario& scenario, GeoOrigin south_west, doubl
     const UavMission& m = scenario.uavs[i];
     out += "\n";
     const auto put = [&](Vec2 p) {
-      const LatLon g = frame.to_geodetic(p);
+      const LatLon g = geodesy.to_geodetic(p - Vec2{0.0, size_m});
       std::snprintf(line, sizeof line, "%zu %.9f %.9f %g\n", i, g.lat_deg, g.lon_deg, altitude_m);
       out += line;
     };

@@ -9,9 +9,11 @@
 // -85.490356)`) and field size (a comment line naming the field's size, `... size ...: 500`, in
 // metres) when the file has them; without them, the bounding box of the file's points (its
 // northernmost latitude and westernmost longitude, and the larger of its two sides). Geodetic
-// to local metres through GeographicLib's LocalCartesian at the north-west corner: x east, y
-// north, the field's south-west corner at (0, 0). Altitudes are read and checked but not used:
-// uavca flies at one altitude. Speeds and turn rates are the preset's.
+// to local metres in the files' own geodesy, the test bed's generator's arithmetic from the
+// north-west corner (io/course_geodesy.hpp): x east, y north, the field's south-west corner at
+// (0, 0). The field is a closed square: a point on an edge is inside, and one up to
+// kCourseEdgeTolerance_m beyond an edge is moved onto it. Altitudes are read and checked but
+// not used: uavca flies at one altitude. Speeds and turn rates are the preset's.
 #include <filesystem>
 #include <string_view>
 
@@ -20,6 +22,15 @@
 #include "world/scenario.hpp"
 
 namespace uavca {
+
+// How far beyond the field's edge a course's point may lie and still be read (moved onto the
+// edge). In the files' own geodesy the test bed's points lie within 0.06 m of the field (the
+// files round to a millionth of a degree); a course written through another geodesy, such as
+// WGS84 (GIS tools, and uavca before it read the generator's arithmetic), lands up to 0.27 % of
+// the distance from the corner away (latitude: 111,200 m a degree against WGS84's 110,897 at
+// Auburn), 2.7 m across a 1000 m field. 3 m holds those, and moves a waypoint by less than a
+// quarter of the 12 m within which the test bed counts it reached. Farther out is a mistake.
+inline constexpr double kCourseEdgeTolerance_m = 3.0;
 
 struct Course {
   Scenario scenario;
