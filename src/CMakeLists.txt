@@ -34,7 +34,7 @@ uavca_module(planners SOURCES planners/registry.cpp
              uavca::planner_apf uavca::planner_milp uavca::planner_orca uavca::planner_pca uavca::planner_mdp uavca::planner_sipp
              uavca::planner_cooperative)
 uavca_module(sim SOURCES sim/guidance.cpp sim/autopilot.cpp sim/crash_check.cpp sim/metrics.cpp sim/simulator.cpp
-             sim/preset.cpp sim/score_sheet.cpp DEPS uavca::plan)
+             sim/preset.cpp sim/score_sheet.cpp sim/testbed_geometry.cpp DEPS uavca::plan)
 # MAVLink, written here from the published definitions: framing, messages, the mission protocol,
 # UDP; and the link and simulated vehicles built on them.
 uavca_module(link SOURCES link/frame.cpp link/messages.cpp link/udp.cpp link/mission_protocol.cpp link/mission_items.cpp

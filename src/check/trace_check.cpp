@@ -77,6 +77,14 @@ struct Settings {
   Rule rule = Rule::kDistance;
   bool step_kinematics = false;
   bool radius_only_reach = false;
+  // AU_UAV_ROS's geometry: its planes' own update (kinematics=testbed) and its haversine
+  // (separation=haversine), from the field's north-west corner on the earth; every waypoint
+  // within the radius counted in one tick (reach_all).
+  bool testbed_kinematics = false;
+  bool haversine = false;
+  bool reach_all = false;
+  double north_west_lat_deg = 32.606573;  // the test bed's own, when the trace names none
+  double north_west_lon_deg = -85.490356;
   double crash_distance_m = 4.11;
   double conflict_distance_m = 30.0;
   double lookahead_s = 35.0;
@@ -138,6 +146,26 @@ std::optional<double> optional_number(const json& j, const char* key) {
 
 // Least distance between two points moving at constant velocity along the chords a0-a1 and
 // b0-b1 over the same interval (written here, not taken from the simulator).
+// AU_UAV_ROS's distance between two local points (x east, y north of the field's south-west
+// corner, `field_m` a side): each to latitude and longitude as its course generator placed it
+// (111,200 m a degree of latitude; longitude along the parallel on the 6,371,000 m sphere), then
+// the haversine on that sphere, as its evaluator's distanceBetween.
+double testbed_distance(Vec2 a, Vec2 b, const Settings& s) {
+  constexpr double kR = 6371000.0;
+  const auto geodetic = [&](Vec2 p, double& lat_rad, double& lon_rad) {
+    const double lat_deg = s.north_west_lat_deg + (p.y - s.field_m) / 111200.0;
+    lat_rad = deg_to_rad(lat_deg);
+    lon_rad = deg_to_rad(s.north_west_lon_deg) +
+              2.0 * std::asin(std::sin(p.x / (2.0 * kR)) / std::cos(lat_rad));
+  };
+  double lat1 = 0.0, lon1 = 0.0, lat2 = 0.0, lon2 = 0.0;
+  geodetic(a, lat1, lon1);
+  geodetic(b, lat2, lon2);
+  const double h = std::pow(std::sin((lat2 - lat1) / 2.0), 2) +
+                   std::cos(lat1) * std::cos(lat2) * std::pow(std::sin((lon2 - lon1) / 2.0), 2);
+  return 2.0 * kR * std::asin(std::sqrt(h));
+}
+
 double chord_min_distance(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
   const Vec2 r0 = b0 - a0;
   const Vec2 closing = (b1 - a1) - r0;  // change of the relative position over the interval
@@ -230,7 +258,14 @@ class Checker {
           param_number(params, "pass_bound_turn_radii", s_.pass_bound_turn_radii, where_);
       if (!(s_.step_s > 0.0)) throw InputError(where_ + ": params.step_s must be positive");
       s_.step_kinematics = param_text(params, "kinematics", "arc") == "step";
+      s_.testbed_kinematics = param_text(params, "kinematics", "arc") == "testbed";
+      s_.haversine = param_text(params, "separation", "planar") == "haversine";
+      s_.reach_all = param_text(params, "reach_all", "false") == "true";
       s_.radius_only_reach = param_text(params, "radius_only_reach", "false") == "true";
+      if (trace.contains("north_west")) {
+        s_.north_west_lat_deg = trace.at("north_west").at(0).get<double>();
+        s_.north_west_lon_deg = trace.at("north_west").at(1).get<double>();
+      }
       metrics_ = trace.at("metrics");
       const std::string rule = metrics_.at("crash_rule").get<std::string>();
       if (rule == "distance") {
@@ -384,6 +419,10 @@ class Checker {
   [[nodiscard]] std::size_t limit_ticks() const {
     return std::size_t(std::ceil(s_.max_time_s / s_.tick_s - 1e-9));
   }
+  // The distance between two points as the run measured it (separation).
+  [[nodiscard]] double sep(Vec2 a, Vec2 b) const {
+    return s_.haversine ? testbed_distance(a, b, s_) : distance(a, b);
+  }
   [[nodiscard]] bool on_edge(Vec2 p) const {
     return p.x <= kPointSlack_m || p.y <= kPointSlack_m || p.x >= s_.field_m - kPointSlack_m ||
            p.y >= s_.field_m - kPointSlack_m;
@@ -412,7 +451,7 @@ class Checker {
           worst_turn_at[i] = k;
         }
         const Vec2 chord = uavs_[i].p_m[k + 1] - uavs_[i].p_m[k];
-        const double length = norm(chord);
+        const double length = sep(uavs_[i].p_m[k], uavs_[i].p_m[k + 1]);
         distance_m_[i] += length;
         if (length > 0.0) {
           distance_slack_m_[i] += kPairSlack_m * kPairSlack_m / (2.0 * length);
@@ -430,7 +469,7 @@ class Checker {
         for (std::size_t y = x + 1; y < flying.size(); ++y) {
           const UavTrack& a = uavs_[flying[x]];
           const UavTrack& b = uavs_[flying[y]];
-          const double d_end = distance(a.p_m[k + 1], b.p_m[k + 1]);
+          const double d_end = sep(a.p_m[k + 1], b.p_m[k + 1]);
           const double d_chord = chord_min_distance(a.p_m[k], a.p_m[k + 1], b.p_m[k], b.p_m[k + 1]);
           min_continuous_m_ = std::min(min_continuous_m_, d_chord);
           // The sampled rule (AU_UAV_ROS's evaluator) measures at the end of each tick.
@@ -450,7 +489,9 @@ class Checker {
     }
     for (std::size_t i = 0; i < uavs_.size(); ++i) {
       const UavTrack& u = uavs_[i];
-      const double limit = u.max_turn_rate_dps * s_.tick_s;
+      // The test bed snaps onto a bearing whose gap, truncated to whole degrees, is under the
+      // limit: up to a degree more (testbed_int_abs).
+      const double limit = u.max_turn_rate_dps * s_.tick_s + (s_.testbed_kinematics ? 1.0 : 0.0);
       if (worst_turn[i] > limit + kTurnSlack_deg) {
         add("uavs[" + u.id + "].turn_deg_per_tick (t=" + text(time_of(long(worst_turn_at[i]))) +
                 " s)",
@@ -468,13 +509,25 @@ class Checker {
     const double flown = norm(chord);
     double expected = u.speed_mps * s_.tick_s;
     double bearing_deg = u.heading_deg[k + 1];  // step kinematics: turn, then straight
-    if (!s_.step_kinematics) {
+    if (!s_.step_kinematics && !s_.testbed_kinematics) {
       // A constant-rate arc: a chord of v dt sin(x)/x along the mean heading, x = half the turn.
       const double half = 0.5 * deg_to_rad(turn_deg);
       if (half != 0.0) expected *= std::sin(half) / half;
       bearing_deg = u.heading_deg[k] + 0.5 * turn_deg;
     }
     const std::string at = " (t=" + text(u.t_s[k + 1]) + " s)";
+    if (s_.testbed_kinematics) {
+      // AU_UAV_ROS's plane: a step whose haversine length is its speed times the tick, not kept
+      // in the field, and not quite along its heading (its latitude step is 111,200 m a degree,
+      // and the rest of the step goes east or west).
+      const double along = sep(u.p_m[k], u.p_m[k + 1]);
+      if (std::abs(along - expected) > kPairSlack_m) {
+        add("uavs[" + u.id + "].distance_per_tick_m" + at,
+            text(expected) + " (speed_mps x tick_s, haversine)", text(along),
+            text(kPairSlack_m) + " m (positions rounded to 1 mm)", "speed");
+      }
+      return turn_deg;
+    }
     if (on_edge(u.p_m[k + 1])) {
       // Held at the field's edge (boundary_clamps): shortened, never lengthened.
       if (flown > expected + kPairSlack_m) {
@@ -709,7 +762,7 @@ class Checker {
   [[nodiscard]] bool reach_test(const UavTrack& u, std::size_t n, std::size_t j,
                                 double slack) const {
     const Vec2 w = u.waypoints[n];
-    const double d = distance(u.p_m[j], w);
+    const double d = sep(u.p_m[j], w);
     if (d <= s_.acceptance_radius_m + slack) return true;
     if (s_.radius_only_reach) return false;
     const double turn_radius_m = u.speed_mps / deg_to_rad(u.max_turn_rate_dps);
@@ -725,8 +778,9 @@ class Checker {
   }
 
   // Replays the waypoint rule over each UAV's samples: every recorded pass is one the rule
-  // allows at that sample, at the miss distance recorded and at most one a tick, and no sample
-  // at which the rule surely counts the next waypoint goes by without it.
+  // allows at that sample, at the miss distance recorded and at most one a tick (unless
+  // reach_all: then each next waypoint in turn, at the same sample), and no sample at which the
+  // rule surely counts the next waypoint goes by without it.
   void waypoints() {
     if (!passes_recorded_) return;
     for (std::size_t i = 0; i < uavs_.size(); ++i) {
@@ -748,7 +802,7 @@ class Checker {
           break;
         }
         if (listed) {
-          const double miss = distance(u.p_m[j], u.waypoints[n]);
+          const double miss = sep(u.p_m[j], u.waypoints[n]);
           if (crashed_here || !reach_possible(u, n, j)) {
             add(p + "[" + std::to_string(n) + "] at t=" + text(u.t_s[j]) + " s", "reached",
                 "not reached there (" + text(miss) + " m from it)",
@@ -760,9 +814,10 @@ class Checker {
           }
           ++recorded;
           ++n;
+          if (s_.reach_all) --j;  // the same sample again, for the waypoint after
         } else if (!crashed_here && reach_sure(u, n, j)) {
           add(p + "[" + std::to_string(n) + "] at t=" + text(u.t_s[j]) + " s", "not reached",
-              "reached (" + text(distance(u.p_m[j], u.waypoints[n])) + " m from it)",
+              "reached (" + text(sep(u.p_m[j], u.waypoints[n])) + " m from it)",
               text(kPointSlack_m) + " m (positions rounded to 1 mm)", "waypoint");
           break;  // the rest would all be out of step
         }
@@ -891,7 +946,7 @@ class Checker {
       if (done) {
         ++completed;
         time_sum += u.t_s.back();
-        const double off = distance(at_end, last_wp);
+        const double off = sep(at_end, last_wp);
         if (!reach_possible(u, u.waypoints.size() - 1, u.last())) {
           add(p + "completed (last waypoint reached)", "true",
               text(off) + " m from it: not reached there", text(kPointSlack_m) + " m");
@@ -929,7 +984,7 @@ class Checker {
       std::optional<double> ratio;
       double ratio_tol = 0.0;
       if (done && straight > 0.0) {
-        ratio = (distance_m_[i] + distance(at_end, last_wp)) / straight;
+        ratio = (distance_m_[i] + sep(at_end, last_wp)) / straight;
         ratio_tol = (dist_tol + kPointSlack_m) / straight;
         ratio_sum += *ratio;
         ratio_tol_sum += ratio_tol;

@@ -10,9 +10,9 @@
 #include "core/error.hpp"
 #include "core/limits.hpp"
 #include "core/params.hpp"
-#include "io/course_geodesy.hpp"
 #include "io/geo_frame.hpp"
 #include "io/scenario_json.hpp"
+#include "world/course_geodesy.hpp"
 
 namespace uavca {
 namespace {
@@ -174,6 +174,7 @@ Course parse_course(std::string_view text, const WorldDefaults& defaults, std::s
   }
   course.north_west_lat_deg = corner->lat_deg;
   course.north_west_lon_deg = corner->lon_deg;
+  course.scenario.north_west = LatLon{corner->lat_deg, corner->lon_deg};
   const CourseGeodesy geodesy({corner->lat_deg, corner->lon_deg});
   std::vector<std::vector<Vec2>> local(planes.size());  // x east, y north of the corner
   double extent_m = 0.0;

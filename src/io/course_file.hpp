@@ -10,7 +10,7 @@
 // metres) when the file has them; without them, the bounding box of the file's points (its
 // northernmost latitude and westernmost longitude, and the larger of its two sides). Geodetic
 // to local metres in the files' own geodesy, the test bed's generator's arithmetic from the
-// north-west corner (io/course_geodesy.hpp): x east, y north, the field's south-west corner at
+// north-west corner (world/course_geodesy.hpp): x east, y north, the field's south-west corner at
 // (0, 0). The field is a closed square: a point on an edge is inside, and one up to
 // kCourseEdgeTolerance_m beyond an edge is moved onto it. Altitudes are read and checked but
 // not used: uavca flies at one altitude. Speeds and turn rates are the preset's.

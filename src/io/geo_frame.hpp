@@ -4,20 +4,10 @@
 // it costs the trigonometry of the origin, so it is made once, not per point.
 #include <GeographicLib/LocalCartesian.hpp>
 
+#include "core/lat_lon.hpp"
 #include "core/vec2.hpp"
 
 namespace uavca {
-
-// Where local (0, 0) is on the earth.
-struct GeoOrigin {
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-};
-
-struct LatLon {
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-};
 
 class GeoFrame {
  public:

@@ -76,6 +76,11 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset, const 
   w.raw(",\"tick_s\":").number(trace.tick_s);
   w.raw(",\"field\":{\"size_m\":").number(scenario.field.size_m);
   w.raw(",\"cell_m\":").number(scenario.field.cell_m).raw("}");
+  if (scenario.north_west) {
+    // Where the field lies on the earth (a course's corner), for the test bed's geometry.
+    w.raw(",\"north_west\":[").number(scenario.north_west->lat_deg);
+    w.raw(",").number(scenario.north_west->lon_deg).raw("]");
+  }
   w.raw(",\"params\":").value(params);
 
   w.raw(",\"uavs\":").list(scenario.uavs.size(), [&](std::size_t i) {

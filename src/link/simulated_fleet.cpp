@@ -200,7 +200,7 @@ void SimulatedFleet::step(double now_s) {
   for (auto& v : vehicles_) {
     if (!v->airborne) continue;
     const std::uint16_t seq = v->current_seq();
-    if (v->autopilot.advance(v->mission, sim) && v->mission.cooperative) {
+    if (v->autopilot.advance(scenario_.field, v->mission, sim) && v->mission.cooperative) {
       transmit_(v->sender.frame(MissionItemReached{seq}));
     }
     if (v->autopilot.finished(v->mission)) {

@@ -7,10 +7,28 @@
 
 namespace uavca {
 
+namespace {
+
+TestbedGeometry earth_of(const std::optional<TestbedGeometry>& earth, const Field& field) {
+  return earth ? *earth : TestbedGeometry(kTestbedNorthWest, field.size_m);
+}
+
+}  // namespace
+
 FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParams& sim) {
   const Vec2 waypoint = m.waypoints[next_waypoint];
   double command =
       pursuit.empty() ? heading_to(pose, waypoint) : pursuit.command(pose, sim.path_lookahead_m);
+  if (sim.tick_kinematics() == TickKinematics::kTestbed) {
+    // AU_UAV_ROS's plane flies to a point (its destination); a plan's heading becomes the point
+    // that far ahead along it. Nothing keeps it in the field.
+    const Vec2 aim =
+        pursuit.empty() ? waypoint : pose.position + heading_unit(command) * sim.path_lookahead_m;
+    const Pose next = earth_of(earth, field)
+                          .step(pose, aim, m.spec.speed_mps * sim.tick_s,
+                                {sim.testbed_int_abs, sim.testbed_literal_step});
+    return {next, wrap_pi(next.heading_rad - pose.heading_rad) / sim.tick_s};
+  }
   command = guard_field(field, pose, command, m.spec.turn_radius_m());
   if (sim.tick_kinematics() == TickKinematics::kStep) {
     // AU_UAV_ROS: the heading turns by at most the rate times the tick, then the plane flies
@@ -24,10 +42,17 @@ FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParam
   return fly_tick(pose, m.spec, command, sim.tick_s);
 }
 
-std::optional<double> Autopilot::advance(const UavMission& m, const SimParams& sim) {
+double Autopilot::distance_to(Vec2 p, const Field& field, const SimParams& sim) const {
+  return sim.separation_model() == Separation::kHaversine
+             ? earth_of(earth, field).distance_m(pose.position, p)
+             : distance(pose.position, p);
+}
+
+std::optional<double> Autopilot::advance(const Field& field, const UavMission& m,
+                                         const SimParams& sim) {
   if (next_waypoint >= m.waypoints.size()) return std::nullopt;
   const Vec2 w = m.waypoints[next_waypoint];
-  const double miss = distance(pose.position, w);
+  const double miss = distance_to(w, field, sim);
   const bool reached = sim.radius_only_reach
                            ? miss <= sim.acceptance_radius_m
                            : waypoint_reached(pose.position, leg_from, w, sim.acceptance_radius_m,

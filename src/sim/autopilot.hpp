@@ -7,6 +7,7 @@
 
 #include "sim/guidance.hpp"
 #include "sim/sim_params.hpp"
+#include "sim/testbed_geometry.hpp"
 #include "world/field.hpp"
 #include "world/kinematics.hpp"
 #include "world/uav.hpp"
@@ -18,15 +19,20 @@ struct Autopilot {
   std::size_t next_waypoint = 0;
   Vec2 leg_from;
   PathPursuit pursuit;  // empty: fly the mission
+  // Where the field lies on the earth, for the test bed's geometry (kinematics=testbed,
+  // separation=haversine); without one, where the test bed's courses lie.
+  std::optional<TestbedGeometry> earth;
 
   // One tick; returns the pose flown to, unclamped.
   [[nodiscard]] FlownTick fly(const Field& field, const UavMission& m, const SimParams& sim);
-  // Moves on past the next waypoint if it is reached (one a tick at most); how far from it
-  // the UAV was then.
-  std::optional<double> advance(const UavMission& m, const SimParams& sim);
+  // Moves on past the next waypoint if it is reached (one a call); how far from it the UAV
+  // was then.
+  std::optional<double> advance(const Field& field, const UavMission& m, const SimParams& sim);
   [[nodiscard]] bool finished(const UavMission& m) const {
     return next_waypoint >= m.waypoints.size();
   }
+  // The distance from here to `p` as sim.separation measures it.
+  [[nodiscard]] double distance_to(Vec2 p, const Field& field, const SimParams& sim) const;
 };
 
 }  // namespace uavca

@@ -15,8 +15,18 @@ const ParamTable<SimParams>& SimParams::table() {
         .choice("crash_rule", &SimParams::crash_rule, {"distance", "cell", "sampled"},
                 "distance: closer than crash_distance_m between ticks too; cell: thesis grid "
                 "rule; sampled: closer than crash_distance_m at a tick's end")
-        .choice("kinematics", &SimParams::kinematics, {"arc", "step"},
-                "arc: a turn-rate-limited arc per tick; step: turn, then straight")
+        .choice("kinematics", &SimParams::kinematics, {"arc", "step", "testbed"},
+                "arc: a turn-rate-limited arc per tick; step: turn, then straight; testbed: "
+                "AU_UAV_ROS's own update in latitude and longitude, planes not kept in the field")
+        .choice("separation", &SimParams::separation, {"planar", "haversine"},
+                "distances between UAVs and to waypoints: local metres, or AU_UAV_ROS's "
+                "haversine on a 6,371,000 m sphere")
+        .flag("testbed_int_abs", &SimParams::testbed_int_abs,
+              "kinematics=testbed: the heading gap truncated to whole degrees (its int abs)")
+        .flag("testbed_literal_step", &SimParams::testbed_literal_step,
+              "kinematics=testbed: the longitude step hard-coded for 11.176 m, as the test bed")
+        .flag("reach_all", &SimParams::reach_all,
+              "every waypoint within the radius in one tick, not one a tick (AU_UAV_ROS)")
         .flag("radius_only_reach", &SimParams::radius_only_reach,
               "a waypoint is reached only within the acceptance radius, not once passed")
         .real("pass_bound_turn_radii", &SimParams::pass_bound_turn_radii, "", 0, 1e6,
@@ -103,8 +113,10 @@ Preset preset_by_name(std::string_view name) {
     p.sim.acceptance_radius_m = 12.0;
     p.sim.crash_distance_m = 12.0;
     p.sim.crash_rule = int(CrashRule::kSampled);
-    p.sim.kinematics = int(TickKinematics::kStep);
+    p.sim.kinematics = int(TickKinematics::kTestbed);
+    p.sim.separation = int(Separation::kHaversine);
     p.sim.radius_only_reach = true;
+    p.sim.reach_all = true;
     p.sim.start_north = true;
     p.sim.max_time_s = 600.0;
     // Pure pursuit must aim beyond one update's flight (11.2 m), or a plane that overshoots

@@ -33,6 +33,16 @@ enum class CrashRule {
 enum class TickKinematics {
   kArc,   // a turn-rate-limited arc (world/kinematics.hpp)
   kStep,  // turn first, by at most the rate times the tick, then straight (AU_UAV_ROS)
+  // AU_UAV_ROS's own update, in latitude and longitude (sim/testbed_geometry.hpp): the turn
+  // and step of kStep as its simulated plane computes them, aimed at the great-circle bearing;
+  // planes are not kept in the field (the test bed did not keep them).
+  kTestbed,
+};
+
+// How distances between UAVs, and to waypoints, are measured.
+enum class Separation {
+  kPlanar,     // in the field's local metres
+  kHaversine,  // AU_UAV_ROS's: the haversine on a 6,371,000 m sphere (sim/testbed_geometry.hpp)
 };
 
 struct SimParams {
@@ -55,10 +65,16 @@ struct SimParams {
   double intent_horizon_s = 40.0;
 
   int kinematics = int(TickKinematics::kArc);
+  int separation = int(Separation::kPlanar);
+  // Under kinematics=testbed, how bug for bug its plane's update is (TestbedQuirks).
+  bool testbed_int_abs = true;
+  bool testbed_literal_step = true;
   // A waypoint is reached within the acceptance radius, or (unless radius_only_reach) once the
   // UAV has crossed the line through it across its leg within this many of its turn radii of it
-  // (world/mission.hpp). At most one waypoint a tick.
+  // (world/mission.hpp). At most one waypoint a tick, unless reach_all (AU_UAV_ROS's
+  // coordinator takes, in turn, every waypoint that lies within the radius).
   bool radius_only_reach = false;
+  bool reach_all = false;
   double pass_bound_turn_radii = 1.0;
   // A UAV whose scenario gives no heading starts pointed at its first waypoint, or (with
   // start_north, as AU_UAV_ROS starts every plane) north.
@@ -66,6 +82,7 @@ struct SimParams {
 
   [[nodiscard]] CrashRule crash() const { return CrashRule(crash_rule); }
   [[nodiscard]] TickKinematics tick_kinematics() const { return TickKinematics(kinematics); }
+  [[nodiscard]] Separation separation_model() const { return Separation(separation); }
   [[nodiscard]] static const ParamTable<SimParams>& table();
 };
 

@@ -64,6 +64,7 @@ class Run {
       : scenario_(scenario),
         sim_(preset.sim),
         detect_(preset.detect),
+        earth_(scenario.north_west.value_or(kTestbedNorthWest), scenario.field.size_m),
         planning_threads_(std::max(1, options.planning_threads)) {
     metrics_.planner = options.planner_name;
     metrics_.crash_rule = sim_.crash();
@@ -77,6 +78,7 @@ class Run {
       f.autopilot.pose = {m.start,
                           !m.heading_rad && sim_.start_north ? 0.0 : m.initial_heading_rad()};
       f.autopilot.leg_from = m.start;
+      f.autopilot.earth = earth_;
       f.position_at_last_step = m.start;
       f.cell_at_last_step = scenario.field.cell_of(m.start);
       f.outcome.id = m.id;
@@ -328,7 +330,7 @@ class Run {
       FlownTick flown = ahead.fly(scenario_.field, m, sim_);
       flown.pose.position = scenario_.field.clamp(flown.pose.position);
       ahead.pose = flown.pose;
-      ahead.advance(m, sim_);
+      ahead.advance(scenario_.field, m, sim_);
       if (k % ticks_per_step == 0 || ahead.finished(m)) {
         length_m += distance(out.path_m.back(), ahead.pose.position);
         out.path_m.push_back(ahead.pose.position);
@@ -403,11 +405,14 @@ class Run {
       before[i] = f.pose();
       if (!f.airborne) continue;
       FlownTick flown = f.autopilot.fly(field, *f.mission, sim_);
-      if (!field.contains(flown.pose.position)) {
+      if (sim_.tick_kinematics() != TickKinematics::kTestbed &&
+          !field.contains(flown.pose.position)) {
         flown.pose.position = field.clamp(flown.pose.position);
         ++metrics_.boundary_clamps;
       }
-      f.outcome.distance_flown_m += distance(f.pose().position, flown.pose.position);
+      f.outcome.distance_flown_m += sim_.separation_model() == Separation::kHaversine
+                                        ? earth_.distance_m(f.pose().position, flown.pose.position)
+                                        : distance(f.pose().position, flown.pose.position);
       f.autopilot.pose = flown.pose;
     }
 
@@ -433,8 +438,22 @@ class Run {
     double floor_m = 0.0;
     if (crash_here) floor_m = sim_.crash_distance_m;
     if (evaluator) floor_m = std::max(floor_m, detect_.conflict_distance_m);
-    for (const auto& [pair, d] :
-         tick_close_pairs(sim_.crash(), motion, floor_m, metrics_.min_separation_m)) {
+    // The haversine is within a few parts in 10^5 of the local metres (the course geodesy's
+    // latitude is 111,200 m a degree, the sphere's 111,195): the broad phase finds every pair
+    // it could put inside, and each is measured again by it.
+    // The least separation too: the broad phase keeps the local metres' own, and the pairs
+    // near it are measured again.
+    const bool haversine = sim_.separation_model() == Separation::kHaversine;
+    double& least_m = haversine ? planar_least_m_ : metrics_.min_separation_m;
+    if (haversine) {
+      floor_m = std::max(floor_m, std::isfinite(least_m) ? least_m : 0.0) * 1.001 + 0.01;
+    }
+    for (auto [pair, d] : tick_close_pairs(sim_.crash(), motion, floor_m, least_m)) {
+      if (haversine) {
+        d = earth_.distance_m(flights_[pair.first].pose().position,
+                              flights_[pair.second].pose().position);
+        metrics_.min_separation_m = std::min(metrics_.min_separation_m, d);
+      }
       if (evaluator && d < detect_.conflict_distance_m) ++conflicts;
       if (crash_here && d < sim_.crash_distance_m) {
         add_crash(end, pair.first, pair.second, d);
@@ -457,9 +476,10 @@ class Run {
   void reach_waypoints(double time) {
     for (auto& f : flights_) {
       if (!f.airborne) continue;
-      if (const auto miss = f.autopilot.advance(*f.mission, sim_)) {
+      while (const auto miss = f.autopilot.advance(scenario_.field, *f.mission, sim_)) {
         ++f.outcome.waypoints_reached;
         f.outcome.waypoint_passes.push_back({time, *miss});
+        if (!sim_.reach_all) break;
       }
     }
   }
@@ -547,6 +567,8 @@ class Run {
   const Scenario& scenario_;
   const SimParams& sim_;
   const DetectParams& detect_;
+  TestbedGeometry earth_;  // where the field lies, for separation=haversine
+  double planar_least_m_ = std::numeric_limits<double>::infinity();  // its broad phase's
   std::vector<Flight> flights_;
   RunMetrics metrics_;
   std::vector<double> plan_times_ms_;

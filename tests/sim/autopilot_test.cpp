@@ -43,7 +43,7 @@ Reach fly_to_next(Autopilot& a, const UavMission& m, const SimParams& sim, int m
   for (int k = 1; k <= max_ticks; ++k) {
     a.pose = a.fly(kThesisField, m, sim).pose;
     const Vec2 w = m.waypoints[a.next_waypoint];
-    if (const auto miss = a.advance(m, sim)) return {k, distance(a.pose.position, w), *miss};
+    if (const auto miss = a.advance(kThesisField, m, sim)) return {k, distance(a.pose.position, w), *miss};
   }
   return {};
 }
@@ -85,7 +85,7 @@ TEST(Autopilot, AWaypointPassedFarToTheSideIsNotReached) {
   a.pursuit = PathPursuit({{250.0, 200.0}, {250.0, 350.0}});
   for (int k = 0; k < 280; ++k) {  // 140 m: 50 m past the line
     a.pose = a.fly(kThesisField, m, sim).pose;
-    ASSERT_FALSE(a.advance(m, sim))
+    ASSERT_FALSE(a.advance(kThesisField, m, sim))
         << "counted at " << a.pose.position.x << ", " << a.pose.position.y << ", "
         << distance(a.pose.position, m.waypoints[0]) << " m away";
   }
@@ -116,7 +116,7 @@ TEST(Autopilot, RadiusOnlyReachIgnoresTheLine) {
   a.pursuit = PathPursuit({{250.0, 200.0}, {250.0, 350.0}});  // 12 m east: within the bound
   for (int k = 0; k < 280; ++k) {
     a.pose = a.fly(kThesisField, m, sim).pose;
-    ASSERT_FALSE(a.advance(m, sim));
+    ASSERT_FALSE(a.advance(kThesisField, m, sim));
   }
   sim.radius_only_reach = false;
   Autopilot b = at_start(m);

@@ -122,7 +122,11 @@ TEST(Preset, AuburnIsTheTestBedsRules) {
   EXPECT_EQ(p.world.max_turn_rate_dps, 22.5);
   EXPECT_EQ(p.sim.tick_s, 1.0);  // 1 Hz updates
   EXPECT_EQ(p.sim.step_s, 1.0);
-  EXPECT_EQ(p.sim.tick_kinematics(), TickKinematics::kStep);
+  EXPECT_EQ(p.sim.tick_kinematics(), TickKinematics::kTestbed);  // its own update, in lat/lon
+  EXPECT_EQ(p.sim.separation_model(), Separation::kHaversine);
+  EXPECT_TRUE(p.sim.reach_all);
+  EXPECT_TRUE(p.sim.testbed_int_abs);
+  EXPECT_TRUE(p.sim.testbed_literal_step);
   EXPECT_TRUE(p.sim.start_north);
   EXPECT_EQ(p.sim.acceptance_radius_m, 12.0);
   EXPECT_TRUE(p.sim.radius_only_reach);

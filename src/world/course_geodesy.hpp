@@ -11,8 +11,8 @@
 #include <cmath>
 
 #include "core/angle.hpp"
+#include "core/lat_lon.hpp"
 #include "core/vec2.hpp"
-#include "io/geo_frame.hpp"
 
 namespace uavca {
 
