@@ -43,7 +43,8 @@ Reach fly_to_next(Autopilot& a, const UavMission& m, const SimParams& sim, int m
   for (int k = 1; k <= max_ticks; ++k) {
     a.pose = a.fly(kThesisField, m, sim).pose;
     const Vec2 w = m.waypoints[a.next_waypoint];
-    if (const auto miss = a.advance(kThesisField, m, sim)) return {k, distance(a.pose.position, w), *miss};
+    if (const auto miss = a.advance(kThesisField, m, sim))
+      return {k, distance(a.pose.position, w), *miss};
   }
   return {};
 }
