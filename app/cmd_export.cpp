@@ -76,8 +76,12 @@ int run_export(const ExportOptions& o) {
     return 0;
   }
   std::error_code ec;
-  if (!fs::is_directory(o.out, ec)) {
-    throw InputError("cannot write into '" + o.out + "': no such folder");
+  if (fs::exists(o.out, ec) && !fs::is_directory(o.out, ec)) {
+    throw InputError("cannot write into '" + o.out + "': it is a file, not a folder");
+  }
+  // A folder that is not there yet is made, with its parents, as `mkdir -p` would.
+  if (!fs::is_directory(o.out, ec) && (fs::create_directories(o.out, ec), ec)) {
+    throw InputError("cannot make the folder '" + o.out + "': " + ec.message());
   }
   // Every file checked before any is written, so a bad folder leaves nothing half-done.
   for (const auto& m : scenario.uavs) check_writable(fs::path(o.out) / (m.id + extension));

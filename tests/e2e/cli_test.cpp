@@ -351,13 +351,27 @@ TEST_F(MissionFiles, ATracesFlownTracksAsMissionsKeepTheAvoidance) {
   EXPECT_GT(flown["min_separation_m"].get<double>(), 20.0);
 }
 
+// A folder that is not there is made, parents and all, as `mkdir -p` would.
+TEST_F(MissionFiles, ExportMakesItsFolderWithItsParents) {
+  const std::string s = write("s.json", kCrossing90);
+  const CliResult e =
+      run("export " + quoted(s) + " --origin 32.6,-85.49 -o " + quoted(path("deep/er/missions")));
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_EQ(read_all(path("deep/er/missions/a.waypoints")).rfind("QGC WPL 110\n", 0), 0u);
+  EXPECT_TRUE(fs::exists(path("deep/er/missions/b.waypoints")));
+}
+
 TEST_F(MissionFiles, BadOriginFolderOrFileIsStatusTwoAndWritesNothing) {
   const std::string s = write("s.json", kCrossing90);
   fs::create_directories(path("m"));
   EXPECT_EQ(run("export " + quoted(s) + " --origin 95,-85 -o " + quoted(path("m"))).status, 2);
   EXPECT_EQ(run("export " + quoted(s) + " --origin 32.6 -o " + quoted(path("m"))).status, 2);
-  EXPECT_EQ(run("export " + quoted(s) + " --origin 32.6,-85.49 -o " + quoted(path("none"))).status,
-            2);
+  const std::string a_file = write("a-file", "not a folder\n");
+  const CliResult into_file =
+      run("export " + quoted(s) + " --origin 32.6,-85.49 -o " + quoted(a_file));
+  EXPECT_EQ(into_file.status, 2);
+  EXPECT_NE(into_file.err.find("it is a file, not a folder"), std::string::npos) << into_file.err;
+  EXPECT_EQ(read_all(a_file), "not a folder\n");
   EXPECT_TRUE(fs::is_empty(path("m")));
   const std::string bad = write("bad.waypoints", "QGC WPL 110\n0\t1\t0\n");
   const CliResult r =
