@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -219,6 +220,16 @@ void write_study_json(const std::string& out, const StudySpec& spec, const std::
     doc["uavs"] = uavs;
     doc["fields"] = fields;
     doc["courses"] = names;
+    // Where they came from: the folder, and where each course lies on the earth (its header's
+    // north-west corner, else its points' bounding box).
+    doc["courses_folder"] = spec.courses_folder;
+    nlohmann::json origins = nlohmann::json::object();
+    for (const auto& c : spec.courses) {
+      if (c.scenario.north_west) {
+        origins[c.name] = {c.scenario.north_west->lat_deg, c.scenario.north_west->lon_deg};
+      }
+    }
+    doc["course_origins"] = origins;
   }
   write_file_atomically(std::filesystem::path(out) / "study.json", doc.dump(2) + "\n");
 }
@@ -250,6 +261,7 @@ int run_study_command(StudyOptions& o) {
                        " does not apply");
     }
     spec.courses = read_course_folder(o.courses, preset.world);
+    spec.courses_folder = std::filesystem::absolute(o.courses).lexically_normal().string();
   }
   std::sort(spec.uav_counts.begin(), spec.uav_counts.end());
   spec.uav_counts.erase(std::unique(spec.uav_counts.begin(), spec.uav_counts.end()),

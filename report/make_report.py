@@ -1366,6 +1366,19 @@ def astar_form(study):
     return f"{text} (`motion={motion}`, `danger_model={danger}`)"
 
 
+
+def courses_origin(s):
+    """Where a course study's scenarios came from: the folder, and the courses' north-west corners."""
+    names = s.get("courses") or []
+    folder = s.get("courses_folder")
+    corners = sorted({tuple(v) for v in (s.get("course_origins") or {}).values()})
+    text = f"{len(names)} course files" + (f" from `{folder}`" if folder else "")
+    if len(corners) == 1:
+        text += f"; north-west corner ({corners[0][0]:.6f}, {corners[0][1]:.6f})"
+    elif corners:
+        text += f"; {len(corners)} north-west corners, e.g. ({corners[0][0]:.6f}, {corners[0][1]:.6f})"
+    return text + ": " + ", ".join(f"`{n}`" for n in names)
+
 def config_section(study):
     s = study.settings
     L = ["## Configuration", ""]
@@ -1382,6 +1395,7 @@ def config_section(study):
         ("fields (m)", ", ".join(ffield(f) for f in (s.get("fields") or study.fields))),
         ("scenarios per configuration", s.get("scenarios", "n/a") if not s.get("courses") else
          f"the course files of its field and plane count ({len(s['courses'])} courses in all)"),
+        *([("courses", courses_origin(s))] if s.get("courses") else []),
         ("form of the A* searches", astar_form(study) or "no A* planner"),
         ("overrides (`--set`)", ", ".join(f"`{k}={v}`" for k, v in (s.get("overrides") or {}).items()) or "none"),
         ("crash rule (from the runs)", ", ".join(study.crash_rules) or "n/a"),
@@ -1389,7 +1403,8 @@ def config_section(study):
         ("UAV rows in uavs.csv", study.n_uav_rows),
     ]
     for k in sorted(s):
-        if k not in ("seed", "preset", "planners", "uavs", "fields", "scenarios", "overrides", "params"):
+        if k not in ("seed", "preset", "planners", "uavs", "fields", "scenarios", "overrides", "params",
+                     "courses", "courses_folder", "course_origins"):
             rows.append((k, setting_text(s[k])))
     L.append(md_table(["setting", "value"], rows))
     L += ["", cooperation_note(study)]

@@ -21,6 +21,8 @@ struct GivenScenario {
 };
 
 struct StudySpec {
+  // Where the given scenarios came from (`--courses`), for study.json and the report.
+  std::string courses_folder;
   std::vector<std::string> planners{"none", "astar-conservative", "astar-aggressive"};
   std::vector<int> uav_counts{2, 4, 8, 16};
   std::vector<double> fields_m{500.0, 1000.0};

@@ -338,6 +338,13 @@ TEST_F(CourseStudy, EveryCourseIsFlownByEveryPlannerAsSimulateFliesIt) {
   const std::string report = read_all(path("out/report.md"));
   EXPECT_NE(report.find("4 courses in all"), std::string::npos);
   EXPECT_NE(report.find("not the thesis's generated scenarios"), std::string::npos);
+  // Where the courses came from: their folder and their corners on the earth.
+  EXPECT_EQ(study["courses_folder"], fs::absolute(dir).lexically_normal().string());
+  EXPECT_EQ(study["course_origins"]["head-on"], nlohmann::json::array({32.606573, -85.490356}));
+  EXPECT_NE(report.find("4 course files from `" + fs::absolute(dir).lexically_normal().string() +
+                        "`; 2 north-west corners"),
+            std::string::npos)
+      << report.substr(0, 3000);
 
   const CliResult again =
       run("study --courses " + quoted(dir) + kFlags + " --no-report --out " + quoted(path("out")));
