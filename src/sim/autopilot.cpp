@@ -26,6 +26,7 @@ FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParam
         pursuit.empty() ? waypoint : pose.position + heading_unit(command) * sim.path_lookahead_m;
     const Pose next = earth_of(earth, field)
                           .step(pose, aim, m.spec.speed_mps * sim.tick_s,
+                                rad_to_deg(m.spec.max_turn_rate_rad_s) * sim.tick_s,
                                 {sim.testbed_int_abs, sim.testbed_literal_step});
     return {next, wrap_pi(next.heading_rad - pose.heading_rad) / sim.tick_s};
   }

@@ -18,7 +18,7 @@ double gap(double a_deg, double b_deg, bool int_abs) {
 
 }  // namespace
 
-Pose TestbedGeometry::step(const Pose& from, Vec2 destination, double step_m,
+Pose TestbedGeometry::step(const Pose& from, Vec2 destination, double step_m, double max_turn_deg,
                            const TestbedQuirks& quirks) const {
   const LatLon here = to_geodetic(from.position);
   const LatLon there = to_geodetic(destination);
@@ -34,11 +34,11 @@ Pose TestbedGeometry::step(const Pose& from, Vec2 destination, double step_m,
   const double other_way = bearing < 0.0 ? bearing + 360.0 : bearing - 360.0;
   const double diff1 = gap(actual, bearing, quirks.int_abs);
   const double diff2 = gap(actual, other_way, quirks.int_abs);
-  if (diff1 < kMaxTurnDeg || diff2 < kMaxTurnDeg) {
+  if (diff1 < max_turn_deg || diff2 < max_turn_deg) {
     actual = bearing;
   } else {
     const double toward = diff1 < diff2 ? bearing : other_way;
-    actual += toward > actual ? kMaxTurnDeg : -kMaxTurnDeg;
+    actual += toward > actual ? max_turn_deg : -max_turn_deg;
     if (actual > 180.0) actual -= 360.0;
     if (actual <= -180.0) actual += 360.0;
   }

@@ -31,7 +31,6 @@ struct TestbedQuirks {
 class TestbedGeometry {
  public:
   static constexpr double kEarthRadius_m = 6371000.0;
-  static constexpr double kMaxTurnDeg = 22.5;
   // sin^2(11.176 / (2 * 6371000)), as SimulatedPlane.cpp writes it.
   static constexpr double kLiteralHalfStepSin2 = 7.69303281e-13;
 
@@ -40,11 +39,12 @@ class TestbedGeometry {
       : geodesy_(north_west), north_west_at_m_{0.0, field_m} {}
 
   // One update of the test bed's simulated plane (SimulatedPlane::fillTelemetryUpdate): the
-  // great-circle initial bearing to `destination`; the heading turns by 22.5 degrees toward it,
-  // or onto it once the gap is under 22.5; the latitude moves step_m * cos(heading) / 111,200
+  // great-circle initial bearing to `destination`; the heading turns by max_turn_deg toward it
+  // (the test bed's MAXIMUM_TURNING_ANGLE, 22.5), or onto it once the gap is under that; the
+  // latitude moves step_m * cos(heading) / 111,200
   // degrees; the longitude by the law of haversines, so that the step's haversine length is
   // step_m, east or west by the sign of the heading in (-180, 180].
-  [[nodiscard]] Pose step(const Pose& from, Vec2 destination, double step_m,
+  [[nodiscard]] Pose step(const Pose& from, Vec2 destination, double step_m, double max_turn_deg,
                           const TestbedQuirks& quirks) const;
 
   // The evaluator's distanceBetween: the haversine distance on the 6,371,000 m sphere.

@@ -26,7 +26,7 @@ Pose at(LatLon p, double heading_deg) { return {kAuburn.to_local(p), deg_to_rad(
 TEST(TestbedGeometry, OneUpdateAsWorkedByHandFromItsFormulas) {
   const Pose from = at({32.605899, -85.490239}, 0.0);
   const Vec2 destination = kAuburn.to_local({32.603470, -85.490025});
-  const Pose next = kAuburn.step(from, destination, 11.176, {});
+  const Pose next = kAuburn.step(from, destination, 11.176, 22.5, {});
   EXPECT_NEAR(rad_to_deg(next.heading_rad), 22.5, 1e-9);
   const LatLon p = kAuburn.to_geodetic(next.position);
   EXPECT_NEAR(p.lat_deg, 32.605991853216, 1e-10);
@@ -54,7 +54,7 @@ TEST(TestbedGeometry, FliesTheTestBedsOwnTrack) {
   Pose pose = at({32.605899, -85.490239}, 0.0);
   const Vec2 waypoint = kAuburn.to_local({32.603470, -85.490025});
   for (const LatLon& want : logged) {
-    pose = kAuburn.step(pose, waypoint, 11.176, {});
+    pose = kAuburn.step(pose, waypoint, 11.176, 22.5, {});
     const LatLon got = kAuburn.to_geodetic(pose.position);
     // The log rounds to 5e-7 degrees.
     EXPECT_NEAR(got.lat_deg, want.lat_deg, 6e-7);
@@ -70,10 +70,10 @@ TEST(TestbedGeometry, AGapUnder23DegreesSnapsUnderTheIntAbs) {
   // differs from that by hundredths of a degree.
   const double b = deg_to_rad(22.9);
   const Vec2 destination = from.position + Vec2{std::sin(b), std::cos(b)} * 1000.0;
-  const double bearing = rad_to_deg(kAuburn.step(from, destination, 11.176, {}).heading_rad);
+  const double bearing = rad_to_deg(kAuburn.step(from, destination, 11.176, 22.5, {}).heading_rad);
   EXPECT_NEAR(bearing, 22.9, 0.05);
   EXPECT_GT(bearing, 22.6);
-  const Pose turned = kAuburn.step(from, destination, 11.176, {.int_abs = false});
+  const Pose turned = kAuburn.step(from, destination, 11.176, 22.5, {.int_abs = false});
   EXPECT_NEAR(rad_to_deg(turned.heading_rad), 22.5, 1e-9);
 }
 
@@ -83,7 +83,7 @@ TEST(TestbedGeometry, AGapUnder23DegreesSnapsUnderTheIntAbs) {
 TEST(TestbedGeometry, DueNorthDriftsWestAsTheTestBedDid) {
   const Pose from = at({32.604, -85.488}, 0.0);
   const Vec2 far_north = kAuburn.to_local({32.7, -85.488});
-  const Pose next = kAuburn.step(from, far_north, 11.176, {});
+  const Pose next = kAuburn.step(from, far_north, 11.176, 22.5, {});
   const double west_m = kAuburn.distance_m(
       next.position, kAuburn.to_local({kAuburn.to_geodetic(next.position).lat_deg, -85.488}));
   EXPECT_NEAR(west_m, 0.1068, 1e-3);
