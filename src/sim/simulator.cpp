@@ -410,9 +410,7 @@ class Run {
         flown.pose.position = field.clamp(flown.pose.position);
         ++metrics_.boundary_clamps;
       }
-      f.outcome.distance_flown_m += sim_.separation_model() == Separation::kHaversine
-                                        ? earth_.distance_m(f.pose().position, flown.pose.position)
-                                        : distance(f.pose().position, flown.pose.position);
+      f.outcome.distance_flown_m += f.autopilot.distance_to(flown.pose.position, field, sim_);
       f.autopilot.pose = flown.pose;
     }
 
