@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# The main job, from a fresh machine: set up, then the thesis study (SPEC 6: fields 500 and
-# 1000 m, 2/4/8/16 UAVs, 100 scenarios, both A* heuristics and the baseline none) into results/,
-# with its figures and results/report.md; then the ablations of the statements it differs from
-# (scripts/ablation.sh: the study again with one model choice changed, into results/ablation/),
-# which add the section "Ablations of the differences" to results/report.md. Run again, it
-# resumes: finished runs are kept.
+# The main job, from a fresh machine: set up and build the command (the tests and benchmarks are
+# scripts/test.sh's), then the thesis study (SPEC 6: fields 500 and 1000 m, 2/4/8/16 UAVs, 100
+# scenarios, both A* heuristics and the baseline none) into results/, with its figures and
+# results/report.md. Run again, it resumes: finished runs are kept. The ablations of the
+# statements it differs from are a command of their own (scripts/ablation.sh, 13 CPU-minutes),
+# which adds the section "Ablations of the differences" to results/report.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh uavca
 build/app/uavca study --out results
-bash scripts/ablation.sh results
-echo "Report: results/report.md (figures in results/figures/, data in results/runs.csv, uavs.csv; ablations in results/ablation/)"
+echo "Report: results/report.md (figures in results/figures/, data in results/runs.csv, uavs.csv)"
+echo "The ablations of the statements it differs from: bash scripts/ablation.sh"

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what uavca needs from Debian's packages (nothing else is downloaded) and builds it
-# into build/. Safe to run again: packages already present are not fetched twice.
+# into build/: the targets named (`bash scripts/setup.sh uavca`: the command alone, what the main
+# job needs), or with none every target (the tests and benchmarks too). Safe to run again:
+# packages already present are not fetched twice, and nothing built is built again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -21,4 +23,6 @@ bash scripts/install_packages.sh setup "${packages[@]}"
 build_type=${UAVCA_BUILD_TYPE:-Release}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE="$build_type" -DUAVCA_WITH_MPI=ON \
   ${UAVCA_CMAKE_ARGS:-} >/dev/null
-cmake --build build --parallel "$(nproc)"
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build build --parallel "$(nproc)" "${targets[@]}"

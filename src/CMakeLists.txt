@@ -33,7 +33,8 @@ uavca_module(planners SOURCES planners/registry.cpp
              DEPS uavca::planner_none uavca::planner_astar uavca::planner_dsas
              uavca::planner_apf uavca::planner_milp uavca::planner_orca uavca::planner_pca uavca::planner_mdp uavca::planner_sipp
              uavca::planner_cooperative)
-uavca_module(sim SOURCES sim/guidance.cpp sim/autopilot.cpp sim/crash_check.cpp sim/metrics.cpp sim/simulator.cpp
+uavca_module(sim SOURCES sim/guidance.cpp sim/autopilot.cpp sim/crash_check.cpp sim/crash_judge.cpp sim/metrics.cpp
+             sim/metrics_recorder.cpp sim/avoidance_controller.cpp sim/world.cpp sim/simulator.cpp
              sim/preset.cpp sim/score_sheet.cpp sim/testbed_geometry.cpp DEPS uavca::plan)
 # MAVLink, written here from the published definitions: framing, messages, the mission protocol,
 # UDP; and the link and simulated vehicles built on them.

@@ -79,14 +79,13 @@ struct AvoidanceLink::Vehicle {
   std::uint8_t component_id;
   MissionClient client;
   std::unique_ptr<PathPlanner> planner;
-  AvoidanceHold hold;
+  AvoidanceState avoidance;
   std::optional<GlobalPositionInt> position;
   double position_s = -std::numeric_limits<double>::infinity();
   std::optional<std::vector<MissionItemInt>> downloaded;  // until the field's frame is known
   std::optional<LocalMission> original;
   double next_download_s = 0.0;
   std::uint16_t current_seq = 0;
-  int steps_since_plan = std::numeric_limits<int>::max() / 2;
 
   // What the vehicle flies: its own mission, or the avoidance path's `path_items` points (items
   // 1 to path_items) and then its own mission from item `resume_index` on.
@@ -118,7 +117,9 @@ AvoidanceLink::AvoidanceLink(LinkConfig config, PlannerFactory make_planner, Tra
       make_planner_(std::move(make_planner)),
       transmit_(std::move(transmit)),
       sender_(kGroundSystem, kGroundComponent),
-      field_{config_.field_m, config_.cell_m} {
+      field_{config_.field_m, config_.cell_m},
+      controller_(ControllerSettings{config_.preset.detect, config_.preset.sim.step_s,
+                                     config_.preset.sim.acceptance_radius_m, 1, 0}) {
   if (config_.origin) frame_.emplace(*config_.origin);
 }
 
@@ -203,125 +204,118 @@ void AvoidanceLink::on_time(double now_s) {
   }
 }
 
-void AvoidanceLink::decide(double now_s) {
-  if (!frame_) return;
-  ++counters_.decisions;
-  const DetectParams& detect = config_.preset.detect;
-  const double step_s = config_.preset.sim.step_s;
-  std::erase_if(traffic_,
-                [&](const auto& t) { return now_s - t.second.heard_s > config_.stale_after_s; });
+// The link as the controller's driver: a plan is uploaded as a mission, the end of avoidance
+// puts the vehicle's own mission back.
+class AvoidanceLink::Pilots final : public PilotDriver {
+ public:
+  Pilots(AvoidanceLink& link, const AirPicture& picture, std::span<Vehicle* const> owner,
+         std::span<const std::size_t> goal, double now_s)
+      : link_(link), picture_(picture), owner_(owner), goal_(goal), now_s_(now_s) {}
 
-  // The snapshot: our vehicles that are flying a known mission, then the ADS-B traffic.
-  std::vector<Track> tracks;
-  std::vector<Vehicle*> owner;  // null for traffic
-  std::vector<double> heading;
-  std::vector<std::uint64_t> identity;  // a system id, or an ADS-B address above 2^32
-  for (auto& [id, vp] : vehicles_) {
-    Vehicle& v = *vp;
-    if (!v.position || !v.original || now_s - v.position_s > config_.stale_after_s) continue;
-    const GlobalPositionInt& p = *v.position;
-    const Vec2 velocity{p.vy / 100.0, p.vx / 100.0};  // east, north
-    tracks.push_back({local({from_deg_e7(p.lat), from_deg_e7(p.lon)}), velocity});
-    owner.push_back(&v);
-    identity.push_back(id);
-    heading.push_back(p.hdg != 0xFFFF ? deg_to_rad(p.hdg / 100.0)
-                                      : std::atan2(velocity.x, velocity.y));
-  }
-  const std::size_t ours = tracks.size();
-  for (const auto& [icao, t] : traffic_) {
-    const double h = deg_to_rad(t.report.heading / 100.0);
-    const double speed = (t.report.flags & kAdsbValidVelocity) ? t.report.hor_velocity / 100.0 : 0;
-    tracks.push_back(
-        {local({from_deg_e7(t.report.lat), from_deg_e7(t.report.lon)}), heading_unit(h) * speed});
-    owner.push_back(nullptr);
-    identity.push_back((std::uint64_t(1) << 32) | icao);
-    heading.push_back(h);
-  }
-
-  const AlertPicture picture = alert_picture(tracks, detect);
-  const auto& threat = picture.threat;
-  const auto& in_alert = picture.in_alert;
-
-  const UavSpec spec = config_.preset.world.uav_spec();
-  const auto ahead_of = [&](const Vehicle& v) {
+  // What a vehicle of ours promises: the waypoints it has uploaded, flown at the preset's speed.
+  Intent claimed_path(std::size_t track) override {
+    const Vehicle& v = *owner_[track];
     std::vector<Vec2> points;
     const LocalMission& m = v.flying.mission.size() == 0 ? *v.original : v.flying.mission;
     for (std::size_t i = v.current_seq; i < m.size(); ++i) {
       if (m.waypoint_m[i]) points.push_back(*m.waypoint_m[i]);
     }
-    return points;
-  };
-  const auto intent_of = [&](std::size_t b, bool with_path) -> Intent {
-    if (owner[b] == nullptr) return {false, {}, 0.0};
-    if (!with_path) return {true, {}, 0.0};
+    const double speed = link_.config_.preset.world.uav_spec().speed_mps;
     return {true,
-            walk(tracks[b].position_m, ahead_of(*owner[b]), spec.speed_mps, step_s,
-                 config_.preset.sim.intent_horizon_s),
-            spec.speed_mps};
-  };
-  const int replan_steps = std::max(1, int(std::ceil(detect.replan_period_s / step_s - 1e-9)));
-  const double density = double(tracks.size()) / (field_.size_m * field_.size_m / 1e6);
+            walk(picture_.tracks[track].position_m, points, speed, link_.config_.preset.sim.step_s,
+                 link_.config_.preset.sim.intent_horizon_s),
+            speed};
+  }
 
-  std::vector<Track> intruders;
-  std::vector<Intent> intents;
-  std::vector<std::uint64_t> ids;
+  void cruise(const Pilot& pilot) override {
+    Vehicle& v = *owner_[pilot.track];
+    if (v.flying.avoiding && !v.client.busy()) link_.restore(v, now_s_);
+  }
+
+  bool may_plan(const Pilot& pilot) override {
+    if (!link_.field_.contains(pilot.pose.position) || !link_.field_.contains(pilot.goal_m)) {
+      ++link_.counters_.outside_field;
+      return false;
+    }
+    return !owner_[pilot.track]->client.busy();  // else the last plan is still on its way
+  }
+
+  // The vehicle's claim changes only when it accepts the upload, after this step.
+  bool apply(const Pilot& pilot, PlanResult& result, double) override {
+    Vehicle& v = *owner_[pilot.track];
+    ++link_.counters_.plans;
+    if (result.status == PlanStatus::kKeepRoute) {
+      if (v.flying.avoiding) link_.restore(v, now_s_);
+    } else if (result.status != PlanStatus::kKeepPlan && !result.path_m.empty()) {
+      link_.upload_avoidance(v, goal_[pilot.track], pilot.pose.position, result.path_m, now_s_);
+    }
+    return false;
+  }
+
+ private:
+  AvoidanceLink& link_;
+  const AirPicture& picture_;
+  std::span<Vehicle* const> owner_;  // by track; null for traffic
+  std::span<const std::size_t> goal_;
+  double now_s_;
+};
+
+void AvoidanceLink::decide(double now_s) {
+  if (!frame_) return;
+  ++counters_.decisions;
+  std::erase_if(traffic_,
+                [&](const auto& t) { return now_s - t.second.heard_s > config_.stale_after_s; });
+
+  // The picture: our vehicles that are flying a known mission, then the ADS-B traffic; an
+  // identity is a system id, or an ADS-B address above 2^32.
+  AirPicture picture;
+  std::vector<Vehicle*> owner;  // null for traffic
+  std::vector<double> heading;
+  for (auto& [id, vp] : vehicles_) {
+    Vehicle& v = *vp;
+    if (!v.position || !v.original || now_s - v.position_s > config_.stale_after_s) continue;
+    const GlobalPositionInt& p = *v.position;
+    const Vec2 velocity{p.vy / 100.0, p.vx / 100.0};  // east, north
+    picture.add({local({from_deg_e7(p.lat), from_deg_e7(p.lon)}), velocity}, id, true);
+    owner.push_back(&v);
+    heading.push_back(p.hdg != 0xFFFF ? deg_to_rad(p.hdg / 100.0)
+                                      : std::atan2(velocity.x, velocity.y));
+  }
+  const std::size_t ours = picture.tracks.size();
+  for (const auto& [icao, t] : traffic_) {
+    const double h = deg_to_rad(t.report.heading / 100.0);
+    const double speed = (t.report.flags & kAdsbValidVelocity) ? t.report.hor_velocity / 100.0 : 0;
+    picture.add(
+        {local({from_deg_e7(t.report.lat), from_deg_e7(t.report.lon)}), heading_unit(h) * speed},
+        (std::uint64_t(1) << 32) | icao, false);
+    owner.push_back(nullptr);
+    heading.push_back(h);
+  }
+  picture.see(config_.preset.detect);
+
+  // The pilots: ours with a waypoint still to make.
+  const UavSpec spec = config_.preset.world.uav_spec();
+  std::vector<std::size_t> goal(picture.tracks.size(), 0);
+  std::vector<std::vector<Vec2>> later(ours);
+  std::vector<Pilot> pilots;
   for (std::size_t a = 0; a < ours; ++a) {
     Vehicle& v = *owner[a];
     const LocalMission& mission = *v.original;
-    const std::size_t goal = mission.next_waypoint(v.original_index());
-    if (goal >= mission.size()) continue;  // its mission is flown
-    const Vec2 goal_m = *mission.waypoint_m[goal];
-
-    const bool was_avoiding = v.hold.active();
-    if (!v.hold.update(now_s, threat[a] != 0, !in_alert[a].empty(), detect)) {
-      if (v.flying.avoiding && !v.client.busy()) restore(v, now_s);
-      continue;
+    goal[a] = mission.next_waypoint(v.original_index());
+    if (goal[a] >= mission.size()) continue;  // its mission is flown
+    for (std::size_t i = goal[a] + 1; i < mission.size(); ++i) {
+      if (mission.waypoint_m[i]) later[a].push_back(*mission.waypoint_m[i]);
     }
-    if (!was_avoiding) v.steps_since_plan = replan_steps;
-    if (++v.steps_since_plan < replan_steps) continue;
-    if (!field_.contains(tracks[a].position_m) || !field_.contains(goal_m)) {
-      ++counters_.outside_field;
-      continue;
-    }
-    if (v.client.busy()) continue;  // the last plan is still on its way
-    v.steps_since_plan = 0;
-
-    intruders.clear();
-    intents.clear();
-    ids.clear();
-    const bool with_paths = v.planner->reads_claimed_paths();
-    for (const std::size_t b : in_alert[a]) {
-      intruders.push_back(tracks[b]);
-      intents.push_back(intent_of(b, with_paths));
-      ids.push_back(identity[b]);
-    }
-    std::vector<Vec2> later;
-    for (std::size_t i = goal + 1; i < mission.size(); ++i) {
-      if (mission.waypoint_m[i]) later.push_back(*mission.waypoint_m[i]);
-    }
-    PlanRequest request;
-    request.field = &field_;
-    request.now_s = now_s;
-    request.step_s = step_s;
-    request.own = {tracks[a].position_m, heading[a]};
-    request.own_velocity_mps = tracks[a].velocity_mps;
-    request.spec = spec;
-    request.goal_m = goal_m;
-    request.later_waypoints = later;
-    request.acceptance_radius_m = config_.preset.sim.acceptance_radius_m;
-    request.intruders = intruders;
-    request.intruder_intents = intents;
-    request.intruder_ids = ids;
-    if (with_paths) request.own_intent = intent_of(a, true);
-    request.traffic_density_per_km2 = density;
-    const PlanResult result = v.planner->plan(request);
-    ++counters_.plans;
-    if (result.status == PlanStatus::kKeepRoute) {
-      if (v.flying.avoiding) restore(v, now_s);
-    } else if (result.status != PlanStatus::kKeepPlan && !result.path_m.empty()) {
-      upload_avoidance(v, goal, tracks[a].position_m, result.path_m, now_s);
-    }
+    pilots.push_back({a,
+                      v.planner.get(),
+                      &v.avoidance,
+                      {picture.tracks[a].position_m, heading[a]},
+                      spec,
+                      *mission.waypoint_m[goal[a]],
+                      later[a]});
   }
+  Pilots driver(*this, picture, owner, goal, now_s);
+  controller_.decide(now_s, picture, pilots, field_, driver);
 }
 
 void AvoidanceLink::upload_avoidance(Vehicle& v, std::size_t goal, Vec2 own,

@@ -2,10 +2,10 @@
 // The architecture of the thesis's Fig. 3.4 against live vehicles: the link hears each
 // vehicle's HEARTBEAT and GLOBAL_POSITION_INT (and ADSB_VEHICLE reports of traffic that is not
 // ours), learns its mission by downloading it, and every decision step runs the detector and the
-// chosen planner as the simulator does. A vehicle that must avoid gets its avoidance path
-// uploaded as a mission (the path's points, then the rest of its own mission), is sent to the
-// path's first point, and gets its original mission back, resumed at the waypoint it was
-// making for, when the avoidance is over.
+// chosen planner through the simulator's own decide phase (sim/avoidance_controller.hpp). A
+// vehicle that must avoid gets its avoidance path uploaded as a mission (the path's points, then
+// the rest of its own mission), is sent to the path's first point, and gets its original mission
+// back, resumed at the waypoint it was making for, when the avoidance is over.
 //
 // No sockets and no clock of its own: it is fed frames and the time, and hands frames to
 // `transmit`, so tests and `uavca link` drive the same code.
@@ -19,6 +19,7 @@
 #include "io/geo_frame.hpp"
 #include "link/mission_protocol.hpp"
 #include "plan/planner.hpp"
+#include "sim/avoidance_controller.hpp"
 #include "sim/preset.hpp"
 #include "world/field.hpp"
 
@@ -65,6 +66,7 @@ class AvoidanceLink {
  private:
   struct Vehicle;
   struct Traffic;
+  class Pilots;
   void decide(double now_s);
   // `goal`: the item of the vehicle's mission the path leads to; `own`: where the vehicle is.
   void upload_avoidance(Vehicle& v, std::size_t goal, Vec2 own, const std::vector<Vec2>& path,
@@ -77,6 +79,7 @@ class AvoidanceLink {
   Transmit transmit_;
   Sender sender_;
   Field field_;
+  AvoidanceController controller_;
   std::optional<GeoFrame> frame_;
   std::map<std::uint8_t, std::unique_ptr<Vehicle>> vehicles_;  // by system id: priority order
   std::map<std::uint32_t, Traffic> traffic_;                   // by ICAO address

@@ -35,8 +35,8 @@ Scenario head_on() {
   return s;
 }
 
-LoopResult fly(const Scenario& scenario, const std::string& planner, bool with_link = true) {
-  const Preset preset = preset_by_name("thesis");
+LoopResult fly(const Scenario& scenario, const PlannerFactory& make_planner, bool with_link = true,
+               Preset preset = preset_by_name("thesis")) {
   std::deque<std::vector<std::uint8_t>> to_link, to_fleet;
   FleetConfig fleet_config;
   fleet_config.preset = preset;
@@ -48,7 +48,7 @@ LoopResult fly(const Scenario& scenario, const std::string& planner, bool with_l
   // The link's field is the scenario's, so that grid planners see the cells the simulator's see.
   link_config.origin = fleet_config.origin;
   link_config.field_m = scenario.field.size_m;
-  AvoidanceLink link(link_config, find_planner(planner)->configure({}),
+  AvoidanceLink link(link_config, make_planner,
                      [&](std::vector<std::uint8_t> b) { to_fleet.push_back(std::move(b)); });
   FrameParser link_parser(&known_message), fleet_parser(&known_message);
   std::vector<Frame> frames;
@@ -87,9 +87,69 @@ LoopResult fly(const Scenario& scenario, const std::string& planner, bool with_l
   return {fleet.summary(), link.counters()};
 }
 
+LoopResult fly(const Scenario& scenario, const std::string& planner, bool with_link = true) {
+  return fly(scenario, find_planner(planner)->configure({}), with_link);
+}
+
 TEST(AvoidanceLoop, HeadOnWithoutTheLinkCrashes) {
   const auto r = fly(head_on(), "none", /*with_link=*/false);
   EXPECT_EQ(r.fleet.crashes, 1);
+}
+
+// The link decides through the simulator's own controller (sim/avoidance_controller.hpp): a
+// planner that records what it is asked sees, through the link, the controller's re-plan
+// cadence and its intruders by the link's identities (the other vehicle's system id).
+struct Asked {
+  double now_s = 0.0;
+  std::vector<std::uint64_t> intruder_ids;
+};
+
+class Recording : public PathPlanner {
+ public:
+  Recording(std::unique_ptr<PathPlanner> inner, std::vector<Asked>* asked)
+      : inner_(std::move(inner)), asked_(asked) {}
+  PlanResult plan(const PlanRequest& r) override {
+    asked_->push_back({r.now_s, {r.intruder_ids.begin(), r.intruder_ids.end()}});
+    return inner_->plan(r);
+  }
+
+ private:
+  std::unique_ptr<PathPlanner> inner_;
+  std::vector<Asked>* asked_;
+};
+
+TEST(AvoidanceLoop, TheLinkDecidesThroughTheSimulatorsController) {
+  Preset preset = preset_by_name("thesis");
+  preset.detect.replan_period_s = 3.0;
+  std::vector<std::vector<Asked>> asked(2);
+  std::size_t made = 0;
+  const PlannerFactory inner = find_planner("astar-conservative")->configure({});
+  const PlannerFactory recording = [&]() -> std::unique_ptr<PathPlanner> {
+    return std::make_unique<Recording>(inner(), &asked.at(made++));
+  };
+  const auto r = fly(head_on(), recording, true, preset);
+  EXPECT_EQ(r.fleet.crashes, 0);
+  EXPECT_EQ(r.fleet.completed, 2);
+  ASSERT_EQ(made, 2u);
+  for (std::size_t v = 0; v < 2; ++v) {
+    ASSERT_GE(asked[v].size(), 2u) << "vehicle " << v;
+    int at_cadence = 0;
+    for (std::size_t k = 1; k < asked[v].size(); ++k) {
+      // Decision steps come 1 s apart on the link's clock (give or take its 0.1 s tick); an
+      // avoiding vehicle is asked again after 3 of them, or later while its last plan is being
+      // uploaded or once a new encounter starts.
+      const double gap = asked[v][k].now_s - asked[v][k - 1].now_s;
+      EXPECT_GE(gap, 3.0 - 0.1 - 1e-6) << "vehicle " << v << " request " << k;
+      if (gap < 3.1 + 1e-6) ++at_cadence;
+    }
+    EXPECT_GE(at_cadence, int(asked[v].size()) / 2) << "mostly asked at the cadence";
+    // Each sees one intruder, always by the same identity: the other's system id (1 or 2).
+    for (const auto& a : asked[v]) EXPECT_EQ(a.intruder_ids, asked[v].front().intruder_ids);
+  }
+  ASSERT_EQ(asked[0].front().intruder_ids.size(), 1u);
+  ASSERT_EQ(asked[1].front().intruder_ids.size(), 1u);
+  EXPECT_EQ(asked[0].front().intruder_ids[0] + asked[1].front().intruder_ids[0], 3u)
+      << "system ids 1 and 2, each seeing the other";
 }
 
 class HeadOnThroughTheLink : public ::testing::TestWithParam<std::string> {};
