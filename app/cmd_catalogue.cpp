@@ -37,13 +37,18 @@ int run_planners(bool json) {
       list.push_back({{"name", e.name},
                       {"summary", e.summary},
                       {"source", e.source},
+                      {"family", std::string(to_string(e.family))},
+                      {"plans_independently", e.plans_independently},
+                      {"colour", e.colour},
                       {"params", params_json(e.params)}});
     }
     std::cout << list.dump(2) << "\n";
     return 0;
   }
   for (const auto& e : planner_registry()) {
-    std::printf("%s\n  %s [%s]\n", e.name.c_str(), e.summary.c_str(), e.source.c_str());
+    std::printf("%s (%s%s)\n  %s [%s]\n", e.name.c_str(), std::string(to_string(e.family)).c_str(),
+                e.plans_independently ? ", plans independently" : "", e.summary.c_str(),
+                e.source.c_str());
     if (e.params.empty()) {
       std::printf("    (no parameters)\n");
     } else {

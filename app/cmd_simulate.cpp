@@ -12,6 +12,7 @@
 #include "io/result_json.hpp"
 #include "io/scenario_json.hpp"
 #include "io/trace_json.hpp"
+#include "planners/registry.hpp"
 #include "run_options.hpp"
 #include "sim/score_sheet.hpp"
 #include "sim/simulator.hpp"
@@ -160,9 +161,10 @@ void add_simulate(CLI::App& app, Action& action) {
   cmd->add_option("--html", o->html, "write the run as a self-contained HTML replay");
   cmd->add_option("--threads", o->threads,
                   "ask the re-plans of a decision step on this many threads at once, for the "
-                  "planners that plan independently (none, astar-conservative, astar-aggressive, "
-                  "orca, sipp, dsas); the "
-                  "metrics are the same whatever the count, but for the planning times")
+                  "planners that plan independently (" +
+                      independent_planner_names() +
+                      "); the metrics are the same whatever the count, but for the planning "
+                      "times")
       ->check(CLI::Range(1, 1024));
   o->run.add_to(*cmd);
   cmd->callback([o, &action] { action = [o] { return run_simulate(*o); }; });

@@ -22,6 +22,7 @@
 #include "io/replay_html.hpp"
 #include "io/results_store.hpp"
 #include "io/trace_json.hpp"
+#include "planners/registry.hpp"
 #include "run_options.hpp"
 #include "sim/simulator.hpp"
 #include "study/study_runner.hpp"
@@ -199,6 +200,16 @@ void write_study_json(const std::string& out, const StudySpec& spec, const std::
   nlohmann::json doc = nlohmann::json::parse(settings);
   if (!trajectory.empty()) doc["trajectory_trace"] = trajectory;
   doc["planners"] = spec.planners;
+  // What the registry says of each, for the report: its family and its colour.
+  nlohmann::json about = nlohmann::json::object();
+  for (const auto& name : spec.planners) {
+    if (const PlannerEntry* e = find_planner(name)) {
+      about[name] = {{"family", std::string(to_string(e->family))},
+                     {"colour", e->colour},
+                     {"source", e->source}};
+    }
+  }
+  doc["planner_info"] = about;
   if (spec.courses.empty()) {
     doc["uavs"] = spec.uav_counts;
     doc["fields"] = spec.fields_m;
@@ -240,7 +251,9 @@ int run_study_command(StudyOptions& o) {
   const Preset preset = o.run.resolve(&planner_overrides);
   spec.preset = preset.name;
   if (preset.name == "compare") {
-    const StudySpec compare = compare_study();
+    std::vector<std::string> every_planner;
+    for (const auto& e : planner_registry()) every_planner.push_back(e.name);
+    const StudySpec compare = compare_study(std::move(every_planner));
     if (!o.planners_given) spec.planners = compare.planners;
     if (!o.uavs_given) spec.uav_counts = compare.uav_counts;
     if (!o.out_given) o.out = "results-compare";

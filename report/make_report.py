@@ -100,12 +100,8 @@ TABLE_METRICS = [
 METRIC_LABEL = {m[0]: m[1] for m in TABLE_METRICS}
 METRIC_DEC = {m[0]: m[3] for m in TABLE_METRICS}
 
-# every planner of the registry has its own colour; a planner not listed here takes one of
-# EXTRA_COLORS by its place among the study's unlisted planners
-PLANNER_COLORS = {"none": "#555555", "astar-conservative": "#1f77b4", "astar-aggressive": "#d62728",
-                  "astar-adaptive": "#2ca02c", "milp": "#9467bd", "apf": "#ff7f0e",
-                  "force-field": "#8c564b", "dsas": "#e377c2", "orca": "#17becf", "pca": "#bcbd22",
-                  "mdp": "#393b79", "sipp": "#ad494a", "cooperative": "#e7ba52"}
+# every planner's colour comes from the registry, through study.json's planner_info; a planner
+# it does not name (an older study folder) takes one of EXTRA_COLORS by its place among those
 EXTRA_COLORS = ["#7b4173", "#637939", "#3182bd", "#e6550d", "#31a354", "#756bb1", "#636363"]
 
 
@@ -498,10 +494,12 @@ def save_figure(fig, figdir, name):
 
 
 def planner_color(study, p):
-    if p in PLANNER_COLORS:
-        return PLANNER_COLORS[p]
-    extras = [q for q in study.planners if q not in PLANNER_COLORS]
-    return EXTRA_COLORS[extras.index(p) % len(EXTRA_COLORS)]
+    info = study.settings.get("planner_info")
+    colour = info.get(p, {}).get("colour") if isinstance(info, dict) else None
+    if isinstance(colour, str) and colour:
+        return colour
+    unnamed = [q for q in study.planners if not (isinstance(info, dict) and q in info)]
+    return EXTRA_COLORS[unnamed.index(p) % len(EXTRA_COLORS)] if p in unnamed else EXTRA_COLORS[0]
 
 
 def count_colors(counts):

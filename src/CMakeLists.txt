@@ -12,27 +12,26 @@ uavca_module(world SOURCES world/field.cpp world/kinematics.cpp world/mission.cp
              DEPS uavca::core)
 uavca_module(detect SOURCES detect/cpa.cpp detect/conflict_detector.cpp detect/spatial_grid.cpp DEPS uavca::world)
 uavca_module(plan SOURCES plan/planner.cpp plan/intent.cpp plan/heading_path.cpp DEPS uavca::detect)
-uavca_module(planner_none SOURCES planners/none/straight_planner.cpp DEPS uavca::plan)
-uavca_module(planner_milp SOURCES planners/milp/milp_params.cpp planners/milp/cbc_solve.cpp planners/milp/horizon_model.cpp planners/milp/manoeuvres.cpp planners/milp/joint_plan.cpp planners/milp/milp_planner.cpp DEPS uavca::plan PkgConfig::CBC)
-if(UAVCA_MEMCHECK)
-  target_compile_definitions(uavca_planner_milp PRIVATE UAVCA_WALL_CLOCK_STRETCH=60)
-endif()
-uavca_module(planner_apf SOURCES planners/apf/forces.cpp planners/apf/elliptical_field.cpp planners/apf/steering.cpp planners/apf/apf_planner.cpp planners/apf/force_field_planner.cpp DEPS uavca::plan)
-uavca_module(planner_dsas SOURCES planners/dsas/dsas_params.cpp planners/dsas/leg_separation.cpp planners/dsas/dsas_planner.cpp DEPS uavca::plan)
-uavca_module(planner_mdp SOURCES planners/mdp/mdp_params.cpp planners/mdp/encounter_model.cpp planners/mdp/value_iteration.cpp planners/mdp/policy.cpp planners/mdp/policy_file.cpp planners/mdp/mdp_planner.cpp DEPS uavca::plan)
-uavca_module(planner_orca SOURCES planners/orca/orca_params.cpp planners/orca/orca_half_plane.cpp planners/orca/linear_program.cpp planners/orca/neighbor_index.cpp planners/orca/fixed_wing.cpp planners/orca/orca_planner.cpp DEPS uavca::plan)
-uavca_module(planner_pca SOURCES planners/pca/pca_params.cpp planners/pca/miss_vector_resolution.cpp planners/pca/flyable_command.cpp planners/pca/pca_planner.cpp DEPS uavca::plan)
-uavca_module(planner_sipp SOURCES planners/sipp/moving_obstacle.cpp planners/sipp/safe_intervals.cpp planners/sipp/obstacle_index.cpp
-             planners/sipp/kinematic_lattice.cpp planners/sipp/sipp_search.cpp
-             planners/sipp/sipp_plan_path.cpp planners/sipp/sipp_planner.cpp DEPS uavca::plan)
-uavca_module(planner_cooperative SOURCES planners/cooperative/cooperative_planner.cpp
-             DEPS uavca::planner_sipp)
-uavca_module(planner_astar SOURCES planners/astar/danger_grid.cpp planners/astar/heuristics.cpp planners/astar/right_of_way.cpp
-             planners/astar/astar_planner.cpp planners/astar/adaptive_planner.cpp DEPS uavca::plan)
-uavca_module(planners SOURCES planners/registry.cpp
-             DEPS uavca::planner_none uavca::planner_astar uavca::planner_dsas
-             uavca::planner_apf uavca::planner_milp uavca::planner_orca uavca::planner_pca uavca::planner_mdp uavca::planner_sipp
-             uavca::planner_cooperative)
+# A planner is one folder of src/planners/ with a CMakeLists.txt that calls uavca_add_planner:
+# its module (uavca::planner_<name>, on top of uavca::plan), and its tests (paths under tests/,
+# built into uavca_<name>_test by tests/CMakeLists.txt, linked with the module, uavca::sim and
+# TEST_DEPS). docs/adding-a-planner.md is the whole recipe.
+function(uavca_add_planner name)
+  cmake_parse_arguments(P "" "" "SOURCES;DEPS;TESTS;TEST_DEPS" ${ARGN})
+  uavca_module(planner_${name} SOURCES ${P_SOURCES} DEPS uavca::plan ${P_DEPS})
+  set_property(GLOBAL APPEND PROPERTY UAVCA_PLANNER_MODULES ${name})
+  set_property(GLOBAL PROPERTY UAVCA_PLANNER_TESTS_${name} ${P_TESTS})
+  set_property(GLOBAL PROPERTY UAVCA_PLANNER_TEST_DEPS_${name} ${P_TEST_DEPS})
+endfunction()
+file(GLOB uavca_planner_folders LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/planners/*)
+foreach(folder ${uavca_planner_folders})
+  if(IS_DIRECTORY ${folder} AND EXISTS ${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
+get_property(uavca_planner_modules GLOBAL PROPERTY UAVCA_PLANNER_MODULES)
+list(TRANSFORM uavca_planner_modules PREPEND uavca::planner_)
+uavca_module(planners SOURCES planners/registry.cpp DEPS ${uavca_planner_modules})
 uavca_module(sim SOURCES sim/guidance.cpp sim/autopilot.cpp sim/crash_check.cpp sim/crash_judge.cpp sim/metrics.cpp
              sim/metrics_recorder.cpp sim/avoidance_controller.cpp sim/world.cpp sim/simulator.cpp
              sim/preset.cpp sim/score_sheet.cpp sim/testbed_geometry.cpp DEPS uavca::plan)

@@ -46,24 +46,18 @@ uavca_test(uavca_detect_test
   SOURCES detect/cpa_test.cpp detect/conflict_detector_test.cpp detect/spatial_grid_test.cpp
   DEPS uavca::detect)
 
-uavca_test(uavca_planners_test
-  SOURCES planners/heuristics_test.cpp planners/right_of_way_test.cpp planners/danger_grid_test.cpp planners/astar_planner_test.cpp
-          planners/registry_test.cpp planners/adaptive_planner_test.cpp
-  DEPS uavca::planners)
+uavca_test(uavca_planners_test SOURCES planners/registry_test.cpp DEPS uavca::planners)
 
-uavca_test(uavca_milp_test SOURCES planners/milp/milp_planner_test.cpp DEPS uavca::planner_milp uavca::sim)
-
-uavca_test(uavca_apf_test
-  SOURCES planners/apf/forces_test.cpp planners/apf/apf_planner_test.cpp
-          planners/apf/force_field_planner_test.cpp planners/apf/encounters_test.cpp
-  DEPS uavca::planner_apf uavca::sim)
-
-uavca_test(uavca_dsas_test SOURCES planners/dsas/dsas_planner_test.cpp DEPS uavca::planner_dsas uavca::sim)
-uavca_test(uavca_mdp_test SOURCES planners/mdp/encounter_model_test.cpp planners/mdp/value_iteration_test.cpp planners/mdp/policy_file_test.cpp planners/mdp/mdp_planner_test.cpp planners/mdp/encounters_test.cpp DEPS uavca::planner_mdp uavca::sim)
-uavca_test(uavca_orca_test SOURCES planners/orca/orca_half_plane_test.cpp planners/orca/linear_program_test.cpp planners/orca/neighbor_index_test.cpp planners/orca/fixed_wing_test.cpp planners/orca/orca_planner_test.cpp planners/orca/encounters_test.cpp DEPS uavca::planner_orca uavca::sim)
-uavca_test(uavca_pca_test SOURCES planners/pca/miss_vector_resolution_test.cpp planners/pca/pca_planner_test.cpp planners/pca/encounters_test.cpp DEPS uavca::planner_pca uavca::sim)
-uavca_test(uavca_sipp_test SOURCES planners/sipp/moving_obstacle_test.cpp planners/sipp/safe_intervals_test.cpp planners/sipp/kinematic_lattice_test.cpp planners/sipp/sipp_search_test.cpp planners/sipp/sipp_planner_test.cpp planners/sipp/obstacle_index_test.cpp DEPS uavca::planner_sipp uavca::sim)
-uavca_test(uavca_cooperative_test SOURCES planners/cooperative/cooperative_planner_test.cpp planners/cooperative/cooperative_simulation_test.cpp DEPS uavca::planner_cooperative uavca::sim)
+# Each planner's own tests, as its folder's uavca_add_planner names them.
+get_property(uavca_planner_modules GLOBAL PROPERTY UAVCA_PLANNER_MODULES)
+foreach(planner ${uavca_planner_modules})
+  get_property(planner_tests GLOBAL PROPERTY UAVCA_PLANNER_TESTS_${planner})
+  get_property(planner_test_deps GLOBAL PROPERTY UAVCA_PLANNER_TEST_DEPS_${planner})
+  if(planner_tests)
+    uavca_test(uavca_${planner}_test SOURCES ${planner_tests}
+               DEPS uavca::planner_${planner} uavca::sim ${planner_test_deps})
+  endif()
+endforeach()
 
 uavca_test(uavca_sim_test
   SOURCES sim/crash_check_test.cpp sim/simulator_test.cpp sim/simulator_properties_test.cpp

@@ -7,6 +7,7 @@
 #include "planners/astar/adaptive_planner.hpp"
 #include "planners/astar/astar_planner.hpp"
 #include "planners/cooperative/cooperative_planner.hpp"
+#include "planners/dijkstra/dijkstra_planner.hpp"
 #include "planners/dsas/dsas_planner.hpp"
 #include "planners/mdp/mdp_planner.hpp"
 #include "planners/milp/milp_planner.hpp"
@@ -16,7 +17,22 @@
 #include "planners/sipp/sipp_planner.hpp"
 
 namespace uavca {
+
+std::string_view to_string(PlannerFamily family) {
+  return family == PlannerFamily::kVelocityPolicy ? "velocity policy" : "path planner";
+}
+
 namespace {
+
+// What the registry says of an entry besides its parameters.
+PlannerEntry with(PlannerEntry e, PlannerFamily family, bool independent, std::string colour) {
+  e.family = family;
+  e.plans_independently = independent;
+  e.colour = std::move(colour);
+  return e;
+}
+constexpr auto kPath = PlannerFamily::kPathPlanner;
+constexpr auto kVelocity = PlannerFamily::kVelocityPolicy;
 
 PlannerEntry astar_entry(HeuristicKind kind) {
   const bool conservative = kind == HeuristicKind::kConservative;
@@ -136,56 +152,70 @@ PlannerEntry none_entry() {
 
 const std::vector<PlannerEntry>& planner_registry() {
   static const std::vector<PlannerEntry> registry{
-      none_entry(),
-      astar_entry(HeuristicKind::kConservative),
-      astar_entry(HeuristicKind::kAggressive),
-      adaptive_entry(),
-      table_entry<MilpPlanner, MilpParams>(
-          "milp",
-          "receding-horizon mixed-integer linear programming: velocity polygon, bounded turns, "
-          "big-M separation from each intruder's prediction, solved by COIN-OR CBC under node "
-          "and time limits (milp.cooperative: nearest intruders planned jointly)",
-          "Richards and How, ACC 2002, doi:10.1109/ACC.2002.1023918; Schouwenaars et al., "
-          "ECC 2001; thesis 2.3.1"),
-      table_entry<ApfPlanner, ApfParams>(
-          "apf",
-          "artificial potential fields: unit attraction to the next waypoint, FIRAS repulsion "
-          "at the closest approach within 8 s, right-of-way tie-break",
-          "Khatib, IJRR 5(1) 1986, doi:10.1177/027836498600500106; thesis 2.4"),
-      table_entry<ForceFieldPlanner, ForceFieldParams>(
-          "force-field",
-          "force field method: elliptical fields along each UAV's velocity reaching further "
-          "ahead, the own field growing near its waypoint",
-          "thesis 2.4.2 (Liu, Wang and Dissanayake)"),
-      table_entry<DsasPlanner, DsasParams>(
-          "dsas",
-          "dynamic sparse A*: space-time search over flyable legs (minimum length, maximum "
-          "turn) that keep the separation from each intruder's constant-velocity prediction; "
-          "re-planned every decision step",
-          "Szczerba et al., IEEE TAES 36(3) 2000, doi:10.1109/7.869509; thesis 2.5, 4.6"),
-      table_entry<OrcaPlanner, OrcaParams>(
-          "orca",
-          "optimal reciprocal collision avoidance: ORCA half-planes of the nearest intruders, "
-          "exact 2-D LP with the 3-D fallback, the velocity then projected onto what a "
-          "fixed-wing UAV flies (constant speed, heading within one step's turn)",
-          "van den Berg, Guy, Lin and Manocha, ISRR 2009 (2011), "
-          "doi:10.1007/978-3-642-19457-3_1"),
-      table_entry<PcaPlanner, PcaParams>(
-          "pca",
-          "geometric resolution at the point of closest approach: grow the miss vector past "
-          "the separation (half each for a cooperative pair), then turn back to the route",
-          "Krozel and Peters 1997; Park 2008; thesis 2.1.2"),
-      mdp_entry(),
-      table_entry<SippPlanner, SippParams>(
-          "sipp",
-          "safe interval path planning on a flyable lattice (16 headings, straight or turn at "
-          "the turn-rate limit, no waiting) against each intruder's predicted swept disc",
-          "Phillips and Likhachev, ICRA 2011, doi:10.1109/ICRA.2011.5980306"),
-      table_entry<CooperativePlanner, CooperativeParams>(
-          "cooperative",
-          "shared intent: each UAV claims the path it will fly and plans with SIPP, in the "
-          "scenario's priority order, around the paths already claimed (reservation table)",
-          "prioritised planning (Erdmann and Lozano-Perez 1987; Silver 2005) with SIPP"),
+      with(none_entry(), kPath, true, "#555555"),
+      with(astar_entry(HeuristicKind::kConservative), kPath, true, "#1f77b4"),
+      with(astar_entry(HeuristicKind::kAggressive), kPath, true, "#d62728"),
+      with(adaptive_entry(), kPath, false, "#2ca02c"),
+      with(table_entry<DijkstraPlanner, DijkstraParams>(
+               "dijkstra",
+               "the thesis's space-time grid and dangerous grids searched with the zero "
+               "heuristic: Dijkstra's algorithm, the baseline of what the heuristics buy",
+               "thesis 2.5.1; Dijkstra, Numer. Math. 1 1959, doi:10.1007/BF01386390"),
+           kPath, true, "#7b4173"),
+      with(table_entry<MilpPlanner, MilpParams>(
+               "milp",
+               "receding-horizon mixed-integer linear programming: velocity polygon, bounded "
+               "turns, big-M separation from each intruder's prediction, solved by COIN-OR CBC "
+               "under node and time limits (milp.cooperative: nearest intruders planned jointly)",
+               "Richards and How, ACC 2002, doi:10.1109/ACC.2002.1023918; Schouwenaars et al., "
+               "ECC 2001; thesis 2.3.1"),
+           kPath, false, "#9467bd"),
+      with(table_entry<ApfPlanner, ApfParams>(
+               "apf",
+               "artificial potential fields: unit attraction to the next waypoint, FIRAS "
+               "repulsion at the closest approach within 8 s, right-of-way tie-break",
+               "Khatib, IJRR 5(1) 1986, doi:10.1177/027836498600500106; thesis 2.4"),
+           kVelocity, false, "#ff7f0e"),
+      with(table_entry<ForceFieldPlanner, ForceFieldParams>(
+               "force-field",
+               "force field method: elliptical fields along each UAV's velocity reaching further "
+               "ahead, the own field growing near its waypoint",
+               "thesis 2.4.2 (Liu, Wang and Dissanayake)"),
+           kVelocity, false, "#8c564b"),
+      with(table_entry<DsasPlanner, DsasParams>(
+               "dsas",
+               "dynamic sparse A*: space-time search over flyable legs (minimum length, maximum "
+               "turn) that keep the separation from each intruder's constant-velocity "
+               "prediction; re-planned every decision step",
+               "Szczerba et al., IEEE TAES 36(3) 2000, doi:10.1109/7.869509; thesis 2.5, 4.6"),
+           kPath, true, "#e377c2"),
+      with(table_entry<OrcaPlanner, OrcaParams>(
+               "orca",
+               "optimal reciprocal collision avoidance: ORCA half-planes of the nearest "
+               "intruders, exact 2-D LP with the 3-D fallback, the velocity then projected onto "
+               "what a fixed-wing UAV flies (constant speed, heading within one step's turn)",
+               "van den Berg, Guy, Lin and Manocha, ISRR 2009 (2011), "
+               "doi:10.1007/978-3-642-19457-3_1"),
+           kVelocity, true, "#17becf"),
+      with(table_entry<PcaPlanner, PcaParams>(
+               "pca",
+               "geometric resolution at the point of closest approach: grow the miss vector past "
+               "the separation (half each for a cooperative pair), then turn back to the route",
+               "Krozel and Peters 1997; Park 2008; thesis 2.1.2"),
+           kVelocity, false, "#bcbd22"),
+      with(mdp_entry(), kVelocity, false, "#393b79"),
+      with(table_entry<SippPlanner, SippParams>(
+               "sipp",
+               "safe interval path planning on a flyable lattice (16 headings, straight or turn "
+               "at the turn-rate limit, no waiting) against each intruder's predicted swept disc",
+               "Phillips and Likhachev, ICRA 2011, doi:10.1109/ICRA.2011.5980306"),
+           kPath, true, "#ad494a"),
+      with(table_entry<CooperativePlanner, CooperativeParams>(
+               "cooperative",
+               "shared intent: each UAV claims the path it will fly and plans with SIPP, in the "
+               "scenario's priority order, around the paths already claimed (reservation table)",
+               "prioritised planning (Erdmann and Lozano-Perez 1987; Silver 2005) with SIPP"),
+           kPath, false, "#e7ba52"),
   };
   return registry;
 }
@@ -200,6 +230,16 @@ const PlannerEntry* find_planner(std::string_view name) {
 std::string planner_names() {
   std::string names;
   for (const auto& e : planner_registry()) {
+    if (!names.empty()) names += ", ";
+    names += e.name;
+  }
+  return names;
+}
+
+std::string independent_planner_names() {
+  std::string names;
+  for (const auto& e : planner_registry()) {
+    if (!e.plans_independently) continue;
     if (!names.empty()) names += ", ";
     names += e.name;
   }

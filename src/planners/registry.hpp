@@ -1,7 +1,8 @@
 #pragma once
 // The one explicit registry of planners: every planner is created by name from here, and the
 // registry lists itself (with every parameter, its unit, range and default) for
-// `uavca planners`. Adding a planner is adding one entry.
+// `uavca planners`, the comparison study, the help text and the report's colours. Adding a
+// planner is its folder under src/planners/ and one entry here (docs/adding-a-planner.md).
 #include <functional>
 #include <memory>
 #include <span>
@@ -13,10 +14,21 @@
 
 namespace uavca {
 
+// What a planner hands back at a decision step: a path to fly (a search, an optimisation) or,
+// every step while it avoids, the velocity to fly now (a velocity policy, whose three-point
+// "path" is that velocity held for a step).
+enum class PlannerFamily { kPathPlanner, kVelocityPolicy };
+[[nodiscard]] std::string_view to_string(PlannerFamily family);
+
 struct PlannerEntry {
   std::string name;
   std::string summary;
   std::string source;  // the paper or thesis section it implements
+  PlannerFamily family = PlannerFamily::kPathPlanner;
+  // PathPlanner::plans_independently of its instances, said here so that a listing need not make
+  // one (the registry test checks that they agree).
+  bool plans_independently = false;
+  std::string colour;  // "#rrggbb": the report's colour for it, the same in every figure
   std::vector<ParamInfo> params;
   std::function<bool(std::string_view key)> accepts;
   // Checks the overrides (unknown key or bad value: InputError naming it) and returns a factory.
@@ -28,5 +40,7 @@ struct PlannerEntry {
 [[nodiscard]] const PlannerEntry* find_planner(std::string_view name);
 // The registered names, comma-separated, for error messages.
 [[nodiscard]] std::string planner_names();
+// The names of the planners that plan independently, comma-separated (the --threads help).
+[[nodiscard]] std::string independent_planner_names();
 
 }  // namespace uavca

@@ -91,11 +91,15 @@ Preset preset_by_name(std::string_view name) {
   // The comparison study (issue 5) flies the thesis's world; the name tells `uavca study` to
   // run every planner on the thesis grid and 32 UAVs. The thesis's A* is compared in the form
   // its UAVs can fly (issue 17): moves at the turn rate from the UAV's own pose, and dangerous
-  // grids swept over each move's whole time; the thesis preset keeps the printed form.
+  // grids swept over each move's whole time (Dijkstra's search too, which shows what the
+  // heuristics buy in that form); the thesis preset keeps the printed form.
   if (name == "compare") {
     Preset p;
     p.name = "compare";
-    p.planner_defaults = {{"motion", "flyable"}, {"danger_model", "swept"}};
+    p.planner_defaults = {{"motion", "flyable"},
+                          {"danger_model", "swept"},
+                          {"dijkstra.motion", "flyable"},
+                          {"dijkstra.danger_model", "swept"}};
     return p;
   }
   // Auburn's AU_UAV_ROS test bed, its simulator and evaluator as its source defines them: 1 Hz

@@ -9,21 +9,9 @@
 
 namespace uavca {
 
-StudySpec compare_study() {
+StudySpec compare_study(std::vector<std::string> planners) {
   StudySpec spec;
-  spec.planners = {"none",
-                   "astar-conservative",
-                   "astar-aggressive",
-                   "astar-adaptive",
-                   "milp",
-                   "apf",
-                   "force-field",
-                   "dsas",
-                   "orca",
-                   "pca",
-                   "mdp",
-                   "sipp",
-                   "cooperative"};
+  spec.planners = std::move(planners);
   spec.uav_counts = {2, 4, 8, 16, 32};
   spec.preset = "compare";
   return spec;

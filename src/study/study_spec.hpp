@@ -35,10 +35,9 @@ struct StudySpec {
   std::vector<GivenScenario> courses;
 };
 
-// The comparison study (`uavca study --preset compare`): the baseline, the thesis's planners,
-// the algorithms it compares against (thesis 4.6) and its future work, on the thesis grid and
-// 32 UAVs.
-[[nodiscard]] StudySpec compare_study();
+// The comparison study (`uavca study --preset compare`): every planner of the registry (the
+// caller's list: `study` does not know the registry), on the thesis grid and 32 UAVs.
+[[nodiscard]] StudySpec compare_study(std::vector<std::string> planners);
 
 struct RunKey {
   double field_m = 500.0;

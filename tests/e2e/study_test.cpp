@@ -107,10 +107,19 @@ TEST_F(Study, TheComparisonStudyRunsEveryPlannerTheSameWithAnyWorkerCount) {
   expect_same_results(path("one"), path("three"));
   const auto settings = nlohmann::json::parse(read_all(fs::path(path("one")) / "study.json"));
   EXPECT_EQ(settings["preset"], "compare");
-  EXPECT_EQ(settings["planners"].size(), 13u);
+  // Every planner `uavca planners` lists, each with its colour there for the report.
+  const CliResult listed = run("planners --json");
+  ASSERT_EQ(listed.status, 0);
+  const auto registry = nlohmann::json::parse(listed.out);
+  EXPECT_EQ(settings["planners"].size(), registry.size());
+  for (const auto& e : registry) {
+    EXPECT_EQ(settings["planner_info"][e["name"].get<std::string>()]["colour"], e["colour"])
+        << e["name"];
+  }
   const std::string runs = read_all(fs::path(path("one")) / "runs.csv");
-  for (const char* planner : {",milp,", ",apf,", ",force-field,", ",dsas,", ",astar-adaptive,",
-                              ",orca,", ",pca,", ",mdp,", ",sipp,", ",cooperative,"}) {
+  for (const char* planner :
+       {",milp,", ",apf,", ",force-field,", ",dsas,", ",astar-adaptive,", ",dijkstra,", ",orca,",
+        ",pca,", ",mdp,", ",sipp,", ",cooperative,"}) {
     EXPECT_NE(runs.find(planner), std::string::npos) << planner;
   }
 }

@@ -38,6 +38,24 @@ TEST(Registry, ListsTheThreePlannersInOrder) {
   }
 }
 
+// What the registry says of each planner is what its instances do, and every planner has a
+// colour of its own for the report's figures.
+TEST(Registry, SaysOfEachPlannerWhatItIs) {
+  std::set<std::string> colours;
+  for (const auto& e : planner_registry()) {
+    EXPECT_EQ(e.colour.size(), 7u) << e.name;
+    EXPECT_EQ(e.colour.find_first_not_of("#0123456789abcdef"), std::string::npos) << e.name;
+    EXPECT_TRUE(colours.insert(e.colour).second) << e.name << " shares " << e.colour;
+    if (e.name == "mdp") continue;  // an instance needs its solved policy (tests/planners/mdp)
+    EXPECT_EQ(e.configure({})()->plans_independently(), e.plans_independently) << e.name;
+  }
+  const std::string independent = independent_planner_names();
+  EXPECT_NE(independent.find("astar-conservative"), std::string::npos);
+  EXPECT_EQ(independent.find("cooperative"), std::string::npos) << "it reads the claims";
+  EXPECT_EQ(find_planner("orca")->family, PlannerFamily::kVelocityPolicy);
+  EXPECT_EQ(find_planner("sipp")->family, PlannerFamily::kPathPlanner);
+}
+
 TEST(Registry, EveryParameterHasADefaultRangeAndDoc) {
   for (const auto& e : planner_registry()) {
     for (const auto& p : e.params) {

@@ -191,10 +191,13 @@ TEST_P(RulesOfTheAirOnTheStudysDraw, AStandOnUavTurningOntoItsNextLegIsKeptClear
   const Preset preset = preset_by_name("compare");
   const Scenario s = study_scenario(preset, 500.0, 2, scenario_seed(1, e.scenario));
   const std::string planner = "astar-" + e.heuristic;
-  std::vector<ParamOverride> form = preset.planner_defaults;
+  const PlannerEntry& entry = *find_planner(planner);
+  std::vector<ParamOverride> form;  // the preset's defaults for this planner
+  for (const auto& d : preset.planner_defaults) {
+    if (entry.accepts(d.key)) form.push_back(d);
+  }
   form.push_back({"rules_of_the_air", "on"});
-  const RunOutput out =
-      simulate(s, preset, find_planner(planner)->configure(form), {planner, true});
+  const RunOutput out = simulate(s, preset, entry.configure(form), {planner, true});
   ASSERT_TRUE(out.trace);
   const Closest closest = closest_approach(out.trace->samples[0], out.trace->samples[1]);
   EXPECT_GT(closest.distance_m, preset.sim.crash_distance_m);

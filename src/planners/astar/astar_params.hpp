@@ -8,7 +8,9 @@
 
 namespace uavca {
 
-enum class HeuristicKind { kConservative, kAggressive };
+// The thesis's two heuristics, and none: with kZero the search is Dijkstra's algorithm on the
+// same space-time grid (thesis 2.5.1), the baseline that shows what a heuristic buys.
+enum class HeuristicKind { kConservative, kAggressive, kZero };
 // The `motion` parameter's forms, in its order.
 enum class Motion { kGrid, kFlyable };
 

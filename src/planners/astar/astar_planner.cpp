@@ -160,6 +160,7 @@ class SpaceTimeGrid {
   [[nodiscard]] bool is_goal(const State& s) const { return s.cell == goal_; }
 
   [[nodiscard]] double heuristic(const State& s) const {
+    if (kind_ == HeuristicKind::kZero) return 0.0;
     const auto intruders = danger_.at(s.step);
     return kind_ == HeuristicKind::kConservative
                ? conservative_heuristic(s.cell, s.heading, goal_, intruders, params_)
@@ -250,7 +251,8 @@ class FlyableSpace {
         turn_rad_(spec.max_turn_rate_rad_s * step_s),
         kind_(kind),
         rules_price_(kind == HeuristicKind::kConservative ? params.rules_cells_per_m
-                                                          : params.aggressive_rules_cells_per_m),
+                     : kind == HeuristicKind::kAggressive ? params.aggressive_rules_cells_per_m
+                                                          : 0.0),
         params_(params),
         cells_(field.cells_per_side()),
         edges_(field, goal_, params.edge_margin_cells) {}
@@ -275,6 +277,7 @@ class FlyableSpace {
   [[nodiscard]] bool is_goal(const State& s) const { return s.at_goal; }
 
   [[nodiscard]] double heuristic(const State& s) const {
+    if (kind_ == HeuristicKind::kZero) return 0.0;
     const auto intruders = danger_.at(s.step);
     const Vec2 velocity = heading_unit(s.heading_rad) * spec_.speed_mps;
     // Only a UAV that stands on reads how far left it has turned.

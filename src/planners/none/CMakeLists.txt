@@ -1,0 +1,2 @@
+uavca_add_planner(none
+  SOURCES straight_planner.cpp)
