@@ -14,6 +14,7 @@
 #include "io/trace_json.hpp"
 #include "planners/registry.hpp"
 #include "run_options.hpp"
+#include "sim/metric_columns.hpp"
 #include "sim/score_sheet.hpp"
 #include "sim/simulator.hpp"
 
@@ -42,21 +43,15 @@ std::string cell_text(const nlohmann::json& v) {
 }
 
 void print_table(const std::vector<nlohmann::json>& results) {
-  static const char* const kRows[] = {"uavs_total",          "crashes",
-                                      "crashed_uavs",        "survival_rate",
-                                      "conflicts",           "deviation_ratio_mean",
-                                      "deviation_ratio_max", "min_separation_m",
-                                      "missions_completed",  "time_to_complete_s_mean",
-                                      "duration_s",          "planner_calls",
-                                      "plan_time_ms_p50",    "plan_time_ms_p99",
-                                      "nodes_expanded",      "fallbacks",
-                                      "boundary_clamps"};
   std::printf("%-24s", "metric");
   for (const auto& r : results) std::printf(" %20s", r["planner"].get<std::string>().c_str());
   std::printf("\n");
-  for (const char* row : kRows) {
-    std::printf("%-24s", row);
-    for (const auto& r : results) std::printf(" %20s", cell_text(r[row]).c_str());
+  // Every run metric of the schema but the crash rule, which is said once below.
+  for (const RunColumn& c : run_metric_columns()) {
+    if (c.json_key.empty() || c.json_key == "crash_rule") continue;
+    const std::string key(c.json_key);
+    std::printf("%-24s", key.c_str());
+    for (const auto& r : results) std::printf(" %20s", cell_text(r[key]).c_str());
     std::printf("\n");
   }
   std::printf("crash rule: %s\n", results.front()["crash_rule"].get<std::string>().c_str());

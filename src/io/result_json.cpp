@@ -5,14 +5,29 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "sim/metric_columns.hpp"
 
 namespace uavca {
 namespace {
 
 using nlohmann::json;
 
-json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json json_of(const ColumnValue& v, ColumnType type) {
+  if (const auto* i = std::get_if<std::int64_t>(&v)) {
+    return type == ColumnType::kBool ? json(*i != 0) : json(*i);
+  }
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* t = std::get_if<std::string>(&v)) return *t;
+  return nullptr;
+}
+
+// The columns of the metric schema that the result JSON holds, into `out`.
+template <class Row>
+void put_columns(json& out, std::span<const MetricColumn<Row>> columns, const Row& row) {
+  for (const auto& c : columns) {
+    if (!c.json_key.empty()) out[std::string(c.json_key)] = json_of(c.value(row), c.type);
+  }
+}
 
 }  // namespace
 
@@ -31,43 +46,14 @@ json metrics_to_json(const RunMetrics& m) {
     for (const WaypointPass& w : u.waypoint_passes) {
       passes.push_back({{"time_s", w.time_s}, {"miss_m", w.miss_m}});
     }
-    uavs.push_back({{"id", u.id},
-                    {"cooperative", u.cooperative},
-                    {"crashed", u.crashed},
-                    {"crash_time_s", optional_number(u.crash_time_s)},
-                    {"waypoints_reached", u.waypoints_reached},
-                    {"waypoints_total", u.waypoints_total},
-                    {"waypoint_passes", std::move(passes)},
-                    {"completed", u.completed},
-                    {"completion_time_s", optional_number(u.completion_time_s)},
-                    {"distance_flown_m", u.distance_flown_m},
-                    {"straight_length_m", u.straight_length_m},
-                    {"deviation_ratio", optional_number(u.deviation_ratio)},
-                    {"planner_calls", u.planner_calls},
-                    {"fallbacks", u.fallbacks}});
+    json uav = {{"waypoint_passes", std::move(passes)}};
+    put_columns(uav, uav_metric_columns(), u);
+    uavs.push_back(std::move(uav));
   }
-  return {{"planner", m.planner},
-          {"crash_rule", std::string(to_string(m.crash_rule))},
-          {"uavs_total", m.uav_count},
-          {"crashes", m.crashes},
-          {"crashed_uavs", m.crashed_uavs},
-          {"conflicts", m.conflicts},
-          {"survival_rate", m.survival_rate},
-          {"deviation_ratio_mean", optional_number(m.deviation_ratio_mean)},
-          {"deviation_ratio_max", optional_number(m.deviation_ratio_max)},
-          {"min_separation_m", finite_or_null(m.min_separation_m)},
-          {"missions_completed", m.missions_completed},
-          {"time_to_complete_s_mean", optional_number(m.time_to_complete_s_mean)},
-          {"duration_s", m.duration_s},
-          {"planner_calls", m.planner_calls},
-          {"plan_time_ms_p50", m.plan_time_ms_p50},
-          {"plan_time_ms_p99", m.plan_time_ms_p99},
-          {"plan_time_ms_max", m.plan_time_ms_max},
-          {"nodes_expanded", m.nodes_expanded},
-          {"fallbacks", m.fallbacks},
-          {"boundary_clamps", m.boundary_clamps},
-          {"crash_events", std::move(crashes)},
-          {"uavs", std::move(uavs)}};
+  json out = {
+      {"planner", m.planner}, {"crash_events", std::move(crashes)}, {"uavs", std::move(uavs)}};
+  put_columns(out, run_metric_columns(), m);
+  return out;
 }
 
 namespace {

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "sim/metric_columns.hpp"
 
 namespace uavca {
 namespace fs = std::filesystem;
@@ -19,25 +20,45 @@ namespace {
 
 constexpr const char* kFormat = "uavca-results-1";
 
-constexpr const char* kSchema = R"sql(
-CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS runs(
-  run_id TEXT PRIMARY KEY, field_m REAL NOT NULL, uavs INTEGER NOT NULL,
-  scenario INTEGER NOT NULL, scenario_seed TEXT NOT NULL, planner TEXT NOT NULL,
-  crash_rule TEXT NOT NULL, crashes INTEGER, crashed_uavs INTEGER, conflicts INTEGER,
-  survival_rate REAL, deviation_ratio_mean REAL, deviation_ratio_max REAL,
-  min_separation_m REAL, missions_completed INTEGER, time_to_complete_s_mean REAL,
-  duration_s REAL, planner_calls INTEGER, plan_time_ms_p50 REAL, plan_time_ms_p99 REAL,
-  plan_time_ms_max REAL, nodes_expanded INTEGER, fallbacks INTEGER, boundary_clamps INTEGER,
-  course TEXT NOT NULL DEFAULT '');
-CREATE TABLE IF NOT EXISTS uavs(
-  run_id TEXT NOT NULL, uav_index INTEGER NOT NULL, uav_id TEXT NOT NULL, crashed INTEGER,
-  crash_time_s REAL, waypoints_reached INTEGER, waypoints_total INTEGER, completed INTEGER,
-  completion_time_s REAL, distance_flown_m REAL, straight_length_m REAL,
-  deviation_ratio REAL, planner_calls INTEGER, fallbacks INTEGER,
-  cooperative INTEGER NOT NULL DEFAULT 1, waypoint_miss_max_m REAL, waypoint_misses_m TEXT,
-  PRIMARY KEY(run_id, uav_index));
-)sql";
+// The store's tables: each run's key, then the metric schema's columns (sim/metric_columns.hpp),
+// then the course (a later key column, added last so that older stores keep their order).
+template <class Row>
+std::string columns_sql(std::span<const MetricColumn<Row>> columns) {
+  std::string out;
+  for (const auto& c : columns) {
+    if (!c.stored) continue;
+    out += ", ";
+    out += c.name;
+    out += " ";
+    out += sql_type(c.type);
+    if (!c.sql_constraint.empty()) {
+      out += " ";
+      out += c.sql_constraint;
+    }
+  }
+  return out;
+}
+
+std::string schema_sql() {
+  return "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);\n"
+         "CREATE TABLE IF NOT EXISTS runs(run_id TEXT PRIMARY KEY, field_m REAL NOT NULL, "
+         "uavs INTEGER NOT NULL, scenario INTEGER NOT NULL, scenario_seed TEXT NOT NULL, "
+         "planner TEXT NOT NULL" +
+         columns_sql(run_metric_columns()) +
+         ", course TEXT NOT NULL DEFAULT '');\n"
+         "CREATE TABLE IF NOT EXISTS uavs(run_id TEXT NOT NULL, uav_index INTEGER NOT NULL" +
+         columns_sql(uav_metric_columns()) + ", PRIMARY KEY(run_id, uav_index));\n";
+}
+
+// "INSERT INTO table VALUES(?, ..., ?)" for `keys` key columns and the stored metric columns.
+template <class Row>
+std::string insert_sql(const char* table, int keys, std::span<const MetricColumn<Row>> columns) {
+  std::string out = std::string("INSERT INTO ") + table + " VALUES(?";
+  const auto n =
+      keys + std::count_if(columns.begin(), columns.end(), [](const auto& c) { return c.stored; });
+  for (std::ptrdiff_t i = 1; i < n; ++i) out += ",?";
+  return out + ")";
+}
 
 // A prepared statement that finalises itself.
 class Statement {
@@ -68,6 +89,26 @@ class Statement {
   }
   Statement& bind(int i, int v) { return bind(i, std::int64_t(v)); }
   Statement& bind(int i, bool v) { return bind(i, std::int64_t(v ? 1 : 0)); }
+  Statement& bind(int i, const ColumnValue& v) {
+    std::visit(
+        [&](const auto& x) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>) {
+            sqlite3_bind_null(stmt_, i);
+          } else {
+            bind(i, x);
+          }
+        },
+        v);
+    return *this;
+  }
+  // The stored metric columns of `row`, from parameter `first` on; the next parameter's index.
+  template <class Row>
+  int bind_columns(int first, std::span<const MetricColumn<Row>> columns, const Row& row) {
+    for (const auto& c : columns) {
+      if (c.stored) bind(first++, c.value(row));
+    }
+    return first;
+  }
   Statement& bind(int i, const std::optional<double>& v) {
     if (v)
       sqlite3_bind_double(stmt_, i, *v);
@@ -138,23 +179,6 @@ std::string first_difference(const std::string& a, const std::string& b) {
                           nlohmann::json::parse(b, nullptr, false), "");
 }
 
-// uavs.csv's record of the waypoints reached: the farthest a UAV was from one when it counted,
-// and every miss distance in order, to the millimetre, separated by spaces.
-std::optional<double> waypoint_miss_max_m(const UavOutcome& u) {
-  std::optional<double> most;
-  for (const WaypointPass& w : u.waypoint_passes) most = std::max(most.value_or(0.0), w.miss_m);
-  return most;
-}
-std::string waypoint_misses_m(const UavOutcome& u) {
-  std::string out;
-  for (const WaypointPass& w : u.waypoint_passes) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%s%.3f", out.empty() ? "" : " ", w.miss_m);
-    out += buf;
-  }
-  return out;
-}
-
 }  // namespace
 
 ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") {
@@ -173,7 +197,7 @@ ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") 
   try {
     exec("PRAGMA journal_mode=WAL;");
     exec("PRAGMA synchronous=NORMAL;");
-    exec(kSchema);
+    exec(schema_sql().c_str());
     // Stores from before non-cooperative UAVs had every UAV cooperative: the column is added
     // with that default, so they resume and merge as they were.
     if (!Statement(db_, "SELECT 1 FROM pragma_table_info('uavs') WHERE name='cooperative'")
@@ -254,9 +278,8 @@ std::size_t ResultsStore::run_count() const {
 void ResultsStore::add(std::span<const RunRecord> records) {
   exec("BEGIN IMMEDIATE;");
   try {
-    Statement run(db_,
-                  "INSERT INTO runs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-    Statement uav(db_, "INSERT INTO uavs VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement run(db_, insert_sql("runs", 7, run_metric_columns()).c_str());
+    Statement uav(db_, insert_sql("uavs", 2, uav_metric_columns()).c_str());
     for (const auto& r : records) {
       const RunMetrics& m = r.metrics;
       const std::string id = r.key.id();
@@ -265,47 +288,12 @@ void ResultsStore::add(std::span<const RunRecord> records) {
           .bind(3, r.key.uavs)
           .bind(4, r.key.scenario)
           .bind(5, std::to_string(r.scenario_seed))
-          .bind(6, r.key.planner)
-          .bind(7, std::string(to_string(m.crash_rule)))
-          .bind(8, m.crashes)
-          .bind(9, m.crashed_uavs)
-          .bind(10, m.conflicts)
-          .bind(11, m.survival_rate)
-          .bind(12, m.deviation_ratio_mean)
-          .bind(13, m.deviation_ratio_max)
-          .bind(14, m.min_separation_m)
-          .bind(15, m.missions_completed)
-          .bind(16, m.time_to_complete_s_mean)
-          .bind(17, m.duration_s)
-          .bind(18, m.planner_calls)
-          .bind(19, m.plan_time_ms_p50)
-          .bind(20, m.plan_time_ms_p99)
-          .bind(21, m.plan_time_ms_max)
-          .bind(22, m.nodes_expanded)
-          .bind(23, m.fallbacks)
-          .bind(24, m.boundary_clamps)
-          .bind(25, r.key.course)
-          .run_and_reset();
+          .bind(6, r.key.planner);
+      run.bind(run.bind_columns(7, run_metric_columns(), m), r.key.course).run_and_reset();
       for (std::size_t i = 0; i < m.uavs.size(); ++i) {
-        const UavOutcome& u = m.uavs[i];
-        uav.bind(1, id)
-            .bind(2, std::int64_t(i))
-            .bind(3, u.id)
-            .bind(4, u.crashed)
-            .bind(5, u.crash_time_s)
-            .bind(6, u.waypoints_reached)
-            .bind(7, u.waypoints_total)
-            .bind(8, u.completed)
-            .bind(9, u.completion_time_s)
-            .bind(10, u.distance_flown_m)
-            .bind(11, u.straight_length_m)
-            .bind(12, u.deviation_ratio)
-            .bind(13, u.planner_calls)
-            .bind(14, u.fallbacks)
-            .bind(15, u.cooperative)
-            .bind(16, waypoint_miss_max_m(u))
-            .bind(17, waypoint_misses_m(u))
-            .run_and_reset();
+        uav.bind(1, id).bind(2, std::int64_t(i));
+        (void)uav.bind_columns(3, uav_metric_columns(), m.uavs[i]);
+        uav.run_and_reset();
       }
     }
     exec("COMMIT;");
