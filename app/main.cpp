@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const uavca::InputError& e) {
     std::cerr << "uavca: " << e.what() << "\n";
     return 2;
+  } catch (const uavca::WriteError& e) {
+    std::cerr << "uavca: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "uavca: internal error: " << e.what() << "\n";
     return 1;

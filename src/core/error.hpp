@@ -1,7 +1,9 @@
 #pragma once
-// The one exception of the project: bad input met at a boundary (a file, a flag, a parameter).
-// The command line turns it into exit status 2; expected failures inside algorithms are status
-// values, never exceptions.
+// The project's two exceptions. InputError: bad input met at a boundary (a file, a flag, a
+// parameter); the command line turns it into exit status 2. WriteError: what the program was
+// asked to write could not be written (a full disk, a read-only store), not the input's fault;
+// exit status 1. Expected failures inside algorithms are status values, never exceptions, and a
+// programming error is neither.
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +12,11 @@ namespace uavca {
 class InputError : public std::runtime_error {
  public:
   explicit InputError(const std::string& what) : std::runtime_error(what) {}
+};
+
+class WriteError : public std::runtime_error {
+ public:
+  explicit WriteError(const std::string& what) : std::runtime_error(what) {}
 };
 
 }  // namespace uavca

@@ -60,6 +60,20 @@ std::string insert_sql(const char* table, int keys, std::span<const MetricColumn
   return out + ")";
 }
 
+// A failed SQLite call: a write the disk or the file refused (full, read-only, an I/O error) is
+// a WriteError; anything else (a malformed or foreign file) is the input's.
+[[noreturn]] void fail(int rc, const std::string& what) {
+  switch (rc & 0xff) {
+    case SQLITE_FULL:
+    case SQLITE_READONLY:
+    case SQLITE_IOERR:
+    case SQLITE_PERM:
+      throw WriteError(what + " (could not be written)");
+    default:
+      throw InputError(what);
+  }
+}
+
 // A prepared statement that finalises itself.
 class Statement {
  public:
@@ -122,7 +136,8 @@ class Statement {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
     if (rc == SQLITE_DONE) return false;
-    throw InputError(std::string("results store: ") + sqlite3_errmsg(db_));
+    const char* file = sqlite3_db_filename(db_, "main");
+    fail(rc, std::string("results store '") + (file ? file : "") + "': " + sqlite3_errmsg(db_));
   }
   void run_and_reset() {
     step();
@@ -236,10 +251,10 @@ ResultsStore::~ResultsStore() { sqlite3_close(db_); }
 
 void ResultsStore::exec(const char* sql) const {
   char* error = nullptr;
-  if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+  if (const int rc = sqlite3_exec(db_, sql, nullptr, nullptr, &error); rc != SQLITE_OK) {
     const std::string why = error ? error : "unknown error";
     sqlite3_free(error);
-    throw InputError("results store '" + path_.string() + "': " + why);
+    fail(rc, "results store '" + path_.string() + "': " + why);
   }
 }
 

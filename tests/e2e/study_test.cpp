@@ -159,6 +159,27 @@ TEST_F(Study, RunningAgainSkipsFinishedRuns) {
   EXPECT_NE(again.err.find("0 to do"), std::string::npos) << again.err;
 }
 
+// A store that cannot be written is not bad input: exit status 1, the store named, and the runs
+// already in it kept. Made read-only by the immutable attribute, which binds root too (tests run
+// as root here, for whom permissions do not); skipped where chattr cannot set it.
+TEST_F(Study, AStoreThatCannotBeWrittenIsAWriteFailureNotBadInput) {
+  const std::string first = " --scenarios 1 --uavs 2,4,8 --fields 500,1000 --no-report --check";
+  ASSERT_EQ(run("study" + first + " --out " + quoted(path("ro"))).status, 0);
+  const fs::path db = fs::path(path("ro")) / "results.sqlite";
+  const long long before = stored_runs(db);
+  if (std::system(("chattr +i " + quoted(db.string()) + " 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "chattr +i is not available here";
+  }
+  const CliResult more = study(path("ro"));
+  std::system(("chattr -i " + quoted(db.string())).c_str());
+  EXPECT_EQ(more.status, 1) << more.err;
+  EXPECT_NE(more.err.find("results.sqlite"), std::string::npos) << more.err;
+  EXPECT_NE(more.err.find("could not be written"), std::string::npos) << more.err;
+  EXPECT_EQ(stored_runs(db), before);
+  const CliResult resumed = study(path("ro"));
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+}
+
 TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
   // About 2 s of work on 2 cores, stored every half second: a kill after the first store lands
   // mid-way.
