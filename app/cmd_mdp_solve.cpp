@@ -14,6 +14,7 @@
 #include "planners/mdp/mdp_params.hpp"
 #include "planners/mdp/policy.hpp"
 #include "planners/mdp/policy_file.hpp"
+#include "run_options.hpp"
 
 namespace uavca::app {
 namespace {
@@ -36,7 +37,7 @@ int run_mdp_solve(const MdpSolveOptions& o) {
   if (!o.out.empty()) {
     path = o.out;
   } else {
-    const auto dir = default_policy_cache_dir();
+    const auto dir = planner_context().cache_dir;
     if (!dir) {
       throw InputError("no policy cache folder: set UAVCA_CACHE_DIR (or HOME), or give -o FILE");
     }

@@ -1,11 +1,13 @@
 // uavca: multi-UAV collision avoidance, the command line. The only place that prints and the
 // only place that turns errors into exit statuses.
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/limits.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -32,6 +34,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    // The environment is read here, once, and handed to the library.
+    if (const char* text = std::getenv("UAVCA_LIMITS"))
+      uavca::install_limits(uavca::parse_limits(text));
     return action ? action() : 2;
   } catch (const uavca::InputError& e) {
     std::cerr << "uavca: " << e.what() << "\n";

@@ -2,8 +2,10 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 #include "core/error.hpp"
+#include "planners/mdp/policy_file.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
 
@@ -32,6 +34,10 @@ Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const 
   return p;
 }
 
+PlannerContext planner_context() {
+  return {policy_cache_dir([](const char* name) { return std::getenv(name); })};
+}
+
 std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
     const std::vector<std::string>& names, const std::vector<ParamOverride>& overrides,
     const std::vector<ParamOverride>& preset_defaults) {
@@ -51,7 +57,7 @@ std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
       mine.push_back(overrides[i]);
       used[i] = true;
     }
-    factories.emplace_back(name, entry->configure(mine));
+    factories.emplace_back(name, entry->configure(mine, planner_context()));
   }
   for (std::size_t i = 0; i < overrides.size(); ++i) {
     if (!used[i]) {

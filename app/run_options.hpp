@@ -8,6 +8,7 @@
 #include "core/params.hpp"
 #include "io/geo_frame.hpp"
 #include "plan/planner.hpp"
+#include "planners/registry.hpp"
 #include "sim/preset.hpp"
 
 namespace uavca::app {
@@ -21,6 +22,10 @@ struct RunOptions {
   // returned in `planner_overrides` (or rejected as unknown when `allow_planner` is false).
   [[nodiscard]] Preset resolve(std::vector<ParamOverride>* planner_overrides) const;
 };
+
+// What the planners may need of the machine, from the environment: the policy cache folder
+// ($UAVCA_CACHE_DIR, $XDG_CACHE_HOME/uavca or $HOME/.cache/uavca).
+[[nodiscard]] PlannerContext planner_context();
 
 // Each named planner configured with the preset's planner defaults it has, then the overrides
 // it accepts. InputError for an unknown planner, a bad value, or an override that none of them

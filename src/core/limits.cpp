@@ -73,13 +73,15 @@ Limits parse_limits(std::string_view text) {
   return out;
 }
 
-const Limits& limits() {
-  static const Limits in_force = [] {
-    const char* text = std::getenv("UAVCA_LIMITS");
-    return text ? parse_limits(text) : Limits{};
-  }();
-  return in_force;
+namespace {
+Limits& in_force() {
+  static Limits limits;
+  return limits;
 }
+}  // namespace
+
+const Limits& limits() { return in_force(); }
+void install_limits(const Limits& limits) { in_force() = limits; }
 
 void check_limit(Limit which, double value, std::string_view what) {
   const double limit = limits().of(which);

@@ -31,9 +31,11 @@ struct Limits {
   [[nodiscard]] double of(Limit which) const;
 };
 
-// The limits in force: the defaults, raised (or lowered) by $UAVCA_LIMITS, read once. A
-// malformed $UAVCA_LIMITS is an InputError naming it.
+// The limits in force: the defaults, or those installed. The command line installs what
+// $UAVCA_LIMITS says (parse_limits) before any work and before any thread starts; no library
+// code reads the environment.
 [[nodiscard]] const Limits& limits();
+void install_limits(const Limits& limits);
 // "name=value,name=value" over the defaults; names as in the message (`uavs`, `field_m`, ...).
 [[nodiscard]] Limits parse_limits(std::string_view text);
 [[nodiscard]] std::string_view limit_name(Limit which);

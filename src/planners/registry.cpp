@@ -47,7 +47,8 @@ PlannerEntry astar_entry(HeuristicKind kind) {
   e.source = "thesis 3.2-3.3";
   e.params = table.describe(AstarParams{});
   e.accepts = [&table](std::string_view key) { return table.has(key); };
-  e.configure = [kind, &table](std::span<const ParamOverride> overrides) -> PlannerFactory {
+  e.make = [kind, &table](std::span<const ParamOverride> overrides,
+                          const PlannerContext&) -> PlannerFactory {
     AstarParams params;
     for (const auto& o : overrides) table.set(params, o.key, o.value);
     return [kind, params] { return std::make_unique<AstarPlanner>(kind, params); };
@@ -67,7 +68,8 @@ PlannerEntry table_entry(std::string name, std::string summary, std::string sour
   e.source = std::move(source);
   e.params = table.describe(Params{});
   e.accepts = [&table](std::string_view key) { return table.has(key); };
-  e.configure = [&table](std::span<const ParamOverride> overrides) -> PlannerFactory {
+  e.make = [&table](std::span<const ParamOverride> overrides,
+                    const PlannerContext&) -> PlannerFactory {
     Params params;
     for (const auto& o : overrides) table.set(params, o.key, o.value);
     (void)Planner(params);
@@ -95,7 +97,7 @@ PlannerEntry adaptive_entry() {
   e.accepts = [&](std::string_view key) {
     return AdaptiveParams::table().has(key) || conservative.has(key) || aggressive.has(key);
   };
-  e.configure = [&](std::span<const ParamOverride> overrides) -> PlannerFactory {
+  e.make = [&](std::span<const ParamOverride> overrides, const PlannerContext&) -> PlannerFactory {
     AdaptiveParams params;
     for (const auto& o : overrides) {
       if (AdaptiveParams::table().has(o.key))
@@ -110,7 +112,8 @@ PlannerEntry adaptive_entry() {
   return e;
 }
 
-// The MDP's planners share one policy, solved or read from the cache once per configuration.
+// The MDP's planners share one policy, solved or read from the context's cache folder once per
+// configuration.
 PlannerEntry mdp_entry() {
   const auto& table = MdpParams::table();
   PlannerEntry e;
@@ -122,10 +125,11 @@ PlannerEntry mdp_entry() {
   e.source = "Temizer, Kochenderfer, Kaelbling et al., AIAA GNC 2010; thesis 2.2.1";
   e.params = table.describe(MdpParams{});
   e.accepts = [&table](std::string_view key) { return table.has(key); };
-  e.configure = [&table](std::span<const ParamOverride> overrides) -> PlannerFactory {
+  e.make = [&table](std::span<const ParamOverride> overrides,
+                    const PlannerContext& context) -> PlannerFactory {
     MdpParams params;
     for (const auto& o : overrides) table.set(params, o.key, o.value);
-    return make_mdp_factory(params);
+    return make_mdp_factory(params, context.cache_dir);
   };
   return e;
 }
@@ -136,7 +140,7 @@ PlannerEntry none_entry() {
   e.summary = "no avoidance: straight to the waypoints (the baseline)";
   e.source = "baseline";
   e.accepts = [](std::string_view) { return false; };
-  e.configure = [](std::span<const ParamOverride> overrides) -> PlannerFactory {
+  e.make = [](std::span<const ParamOverride> overrides, const PlannerContext&) -> PlannerFactory {
     if (!overrides.empty()) {
       std::string what = "unknown parameter '";
       what += overrides.front().key;

@@ -3,8 +3,10 @@
 // registry lists itself (with every parameter, its unit, range and default) for
 // `uavca planners`, the comparison study, the help text and the report's colours. Adding a
 // planner is its folder under src/planners/ and one entry here (docs/adding-a-planner.md).
+#include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -20,6 +22,13 @@ namespace uavca {
 enum class PlannerFamily { kPathPlanner, kVelocityPolicy };
 [[nodiscard]] std::string_view to_string(PlannerFamily family);
 
+// What a planner may need of the machine, handed in by the command line (app/), so that no
+// library code reads the environment: where a planner may cache what it solves offline (the mdp
+// planner's policy; none: solved in memory for each configuration).
+struct PlannerContext {
+  std::optional<std::filesystem::path> cache_dir;
+};
+
 struct PlannerEntry {
   std::string name;
   std::string summary;
@@ -32,7 +41,12 @@ struct PlannerEntry {
   std::vector<ParamInfo> params;
   std::function<bool(std::string_view key)> accepts;
   // Checks the overrides (unknown key or bad value: InputError naming it) and returns a factory.
-  std::function<PlannerFactory(std::span<const ParamOverride>)> configure;
+  std::function<PlannerFactory(std::span<const ParamOverride>, const PlannerContext&)> make;
+
+  [[nodiscard]] PlannerFactory configure(std::span<const ParamOverride> overrides,
+                                         const PlannerContext& context = {}) const {
+    return make(overrides, context);
+  }
 };
 
 [[nodiscard]] const std::vector<PlannerEntry>& planner_registry();

@@ -11,6 +11,7 @@
 #include "link/avoidance_link.hpp"
 #include "link/simulated_fleet.hpp"
 #include "planners/registry.hpp"
+#include "support/planner_context.hpp"
 
 namespace uavca::mavlink {
 namespace {
@@ -88,7 +89,9 @@ LoopResult fly(const Scenario& scenario, const PlannerFactory& make_planner, boo
 }
 
 LoopResult fly(const Scenario& scenario, const std::string& planner, bool with_link = true) {
-  return fly(scenario, find_planner(planner)->configure({}), with_link);
+  return fly(scenario,
+             find_planner(planner)->configure({}, testing_support::test_planner_context()),
+             with_link);
 }
 
 TEST(AvoidanceLoop, HeadOnWithoutTheLinkCrashes) {

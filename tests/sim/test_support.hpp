@@ -8,6 +8,7 @@
 #include "core/angle.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
+#include "support/planner_context.hpp"
 #include "world/generator.hpp"
 
 namespace uavca::testing_support {
@@ -31,7 +32,7 @@ inline RunOutput run(const Scenario& s, const std::string& planner, const Preset
                      bool trace = false) {
   const PlannerEntry* entry = find_planner(planner);
   EXPECT_NE(entry, nullptr) << planner;
-  return simulate(s, preset, entry->configure({}), {planner, trace});
+  return simulate(s, preset, entry->configure({}, test_planner_context()), {planner, trace});
 }
 
 // The share of UAVs alive at the end over the first 20 thesis scenarios (seeds 1-20) of a

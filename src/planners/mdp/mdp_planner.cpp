@@ -166,11 +166,6 @@ MdpDecision mdp_decide(const Policy& policy, const MdpParams& params, const Plan
   return d;
 }
 
-MdpPlanner::MdpPlanner(const MdpParams& params)
-    : params_(params),
-      policy_(
-          (params.validate(), load_or_solve_policy(params, default_policy_cache_dir()).policy)) {}
-
 MdpPlanner::MdpPlanner(const MdpParams& params, std::shared_ptr<const Policy> policy)
     : params_(params), policy_(std::move(policy)) {
   params_.validate();
@@ -187,10 +182,10 @@ PlanResult MdpPlanner::plan(const PlanRequest& request) {
   return out;
 }
 
-PlannerFactory make_mdp_factory(const MdpParams& params) {
+PlannerFactory make_mdp_factory(const MdpParams& params,
+                                const std::optional<std::filesystem::path>& cache_dir) {
   params.validate();
-  std::shared_ptr<const Policy> policy =
-      load_or_solve_policy(params, default_policy_cache_dir()).policy;
+  std::shared_ptr<const Policy> policy = load_or_solve_policy(params, cache_dir).policy;
   return [params, policy] { return std::make_unique<MdpPlanner>(params, policy); };
 }
 

@@ -23,7 +23,9 @@
 // intruder off the grid (farther than half_width_m along an axis) is clear of conflict (S = 0).
 // A right turn beats a left one unless the left scores better by more than mdp.right_margin.
 #include <array>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "plan/planner.hpp"
@@ -61,9 +63,6 @@ struct MdpDecision {
 
 class MdpPlanner final : public PathPlanner {
  public:
-  // Validates the parameters (InputError naming the key), then loads the policy from the
-  // default cache folder (default_policy_cache_dir) or solves it once and writes it there.
-  explicit MdpPlanner(const MdpParams& params);
   // Shares a policy already solved for the same model parameters (InputError otherwise).
   MdpPlanner(const MdpParams& params, std::shared_ptr<const Policy> policy);
 
@@ -75,8 +74,10 @@ class MdpPlanner final : public PathPlanner {
   std::shared_ptr<const Policy> policy_;
 };
 
-// Validates the parameters and loads or solves the policy once (default cache folder); the
-// factory's planners all share that policy. Throws InputError for bad parameters.
-[[nodiscard]] PlannerFactory make_mdp_factory(const MdpParams& params);
+// Validates the parameters and loads the policy from `cache_dir`, or solves it once (and writes
+// it there, if there is one); the factory's planners all share that policy. Throws InputError
+// for bad parameters.
+[[nodiscard]] PlannerFactory make_mdp_factory(
+    const MdpParams& params, const std::optional<std::filesystem::path>& cache_dir);
 
 }  // namespace uavca

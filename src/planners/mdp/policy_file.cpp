@@ -206,9 +206,9 @@ std::string policy_cache_name(const MdpParams& params) {
   return buf;
 }
 
-std::optional<fs::path> default_policy_cache_dir() {
-  const auto env = [](const char* name) -> std::optional<fs::path> {
-    const char* v = std::getenv(name);
+std::optional<fs::path> policy_cache_dir(const EnvironmentLookup& lookup) {
+  const auto env = [&](const char* name) -> std::optional<fs::path> {
+    const char* v = lookup(name);
     if (v == nullptr || *v == '\0') return std::nullopt;
     return fs::path(v);
   };

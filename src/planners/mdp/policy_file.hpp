@@ -21,6 +21,7 @@
 // so a cache file that fails any check is corrupt or stale: it is solved anew and replaced.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,8 +50,12 @@ void write_policy_file(const std::filesystem::path& path, const Policy& policy);
 // "mdp-v1-<16 hex digits>.policy": the hex digits are the FNV-1a 64 of the format version and
 // of the model parameters' names and exact values.
 [[nodiscard]] std::string policy_cache_name(const MdpParams& params);
-// $UAVCA_CACHE_DIR, else $XDG_CACHE_HOME/uavca, else $HOME/.cache/uavca; none when none is set.
-[[nodiscard]] std::optional<std::filesystem::path> default_policy_cache_dir();
+// The policy cache folder the environment names: $UAVCA_CACHE_DIR, else $XDG_CACHE_HOME/uavca,
+// else $HOME/.cache/uavca; none when none is set. `lookup` reads a variable (null or empty when
+// unset): the command line passes std::getenv; no library code reads the environment itself.
+using EnvironmentLookup = std::function<const char*(const char*)>;
+[[nodiscard]] std::optional<std::filesystem::path> policy_cache_dir(
+    const EnvironmentLookup& lookup);
 
 enum class PolicySource {
   kCache,     // read from the cache

@@ -143,15 +143,14 @@ TEST(MdpPlanner, RejectsAPolicyOfOtherModelParameters) {
   }
   MdpParams bad;
   bad.heading_bins = 3;
-  EXPECT_THROW((void)make_mdp_factory(bad), InputError);
+  EXPECT_THROW((void)make_mdp_factory(bad, std::nullopt), InputError);
 }
 
 TEST(MdpPlanner, FactoryPlannersShareOnePolicyFromTheCache) {
   const mdp_test::TempFolder folder("factory");
   const auto dir = folder.path();
-  const mdp_test::ScopedEnv env("UAVCA_CACHE_DIR", dir.c_str());
   const MdpParams p = mdp_test::coarse_params();
-  const PlannerFactory factory = make_mdp_factory(p);
+  const PlannerFactory factory = make_mdp_factory(p, dir);
   EXPECT_TRUE(std::filesystem::exists(dir / policy_cache_name(p)));
   const auto a = factory();
   const auto b = factory();
@@ -159,9 +158,10 @@ TEST(MdpPlanner, FactoryPlannersShareOnePolicyFromTheCache) {
   const auto* mb = dynamic_cast<const MdpPlanner*>(b.get());
   ASSERT_TRUE(ma != nullptr && mb != nullptr);
   EXPECT_EQ(ma->policy().get(), mb->policy().get());
-  // The planner made directly reads the same cache.
-  const MdpPlanner direct(p);
-  EXPECT_EQ(encode_policy(*direct.policy()), encode_policy(*ma->policy()));
+  // A second factory reads the same cache.
+  const auto direct = make_mdp_factory(p, dir)();
+  EXPECT_EQ(encode_policy(*dynamic_cast<const MdpPlanner&>(*direct).policy()),
+            encode_policy(*ma->policy()));
 }
 
 // Every intruder is weighed, each against the one policy. How long a decision among 31 takes is

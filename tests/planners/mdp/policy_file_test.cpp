@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -171,27 +172,22 @@ TEST(PolicyCache, AWriteFailureIsNotFatal) {
   EXPECT_FALSE(load_or_solve_policy(mdp_test::coarse_params(), std::nullopt).path.has_value());
 }
 
-TEST(PolicyCache, DefaultFolderFromTheEnvironment) {
-  {
-    const mdp_test::ScopedEnv a("UAVCA_CACHE_DIR", "/tmp/u"), b("XDG_CACHE_HOME", "/tmp/x"),
-        c("HOME", "/tmp/h");
-    EXPECT_EQ(default_policy_cache_dir(), fs::path("/tmp/u"));
-  }
-  {
-    const mdp_test::ScopedEnv a("UAVCA_CACHE_DIR", nullptr), b("XDG_CACHE_HOME", "/tmp/x"),
-        c("HOME", "/tmp/h");
-    EXPECT_EQ(default_policy_cache_dir(), fs::path("/tmp/x/uavca"));
-  }
-  {
-    const mdp_test::ScopedEnv a("UAVCA_CACHE_DIR", nullptr), b("XDG_CACHE_HOME", ""),
-        c("HOME", "/tmp/h");
-    EXPECT_EQ(default_policy_cache_dir(), fs::path("/tmp/h/.cache/uavca"));
-  }
-  {
-    const mdp_test::ScopedEnv a("UAVCA_CACHE_DIR", nullptr), b("XDG_CACHE_HOME", nullptr),
-        c("HOME", nullptr);
-    EXPECT_EQ(default_policy_cache_dir(), std::nullopt);
-  }
+TEST(PolicyCache, TheFolderTheEnvironmentNames) {
+  // The lookup stands for the environment: the library is handed one, never reads its own.
+  using Env = std::map<std::string, std::string>;
+  const auto folder = [](const Env& env) {
+    return policy_cache_dir([&](const char* name) -> const char* {
+      const auto it = env.find(name);
+      return it == env.end() ? nullptr : it->second.c_str();
+    });
+  };
+  EXPECT_EQ(
+      folder({{"UAVCA_CACHE_DIR", "/tmp/u"}, {"XDG_CACHE_HOME", "/tmp/x"}, {"HOME", "/tmp/h"}}),
+      fs::path("/tmp/u"));
+  EXPECT_EQ(folder({{"XDG_CACHE_HOME", "/tmp/x"}, {"HOME", "/tmp/h"}}), fs::path("/tmp/x/uavca"));
+  EXPECT_EQ(folder({{"UAVCA_CACHE_DIR", ""}, {"XDG_CACHE_HOME", ""}, {"HOME", "/tmp/h"}}),
+            fs::path("/tmp/h/.cache/uavca"));
+  EXPECT_EQ(folder({}), std::nullopt);
 }
 
 }  // namespace
