@@ -24,7 +24,6 @@
 #include "io/trace_json.hpp"
 #include "planners/registry.hpp"
 #include "run_options.hpp"
-#include "sim/metric_columns.hpp"
 #include "sim/simulator.hpp"
 #include "study/study_runner.hpp"
 #include "study_ranks.hpp"
@@ -196,54 +195,6 @@ void write_replays(const ResultsStore& store, const StudySpec& spec, const Prese
   write_file_atomically(std::filesystem::path(out) / "replays.json", list.dump(2) + "\n");
 }
 
-// columns.json: the metric schema (sim/metric_columns.hpp) of runs.csv and uavs.csv, for the
-// report and anyone else reading the CSVs: each column's name, unit, type, whether it is
-// deterministic, and what it means, in the files' order.
-template <class Row>
-nlohmann::json columns_json(std::span<const MetricColumn<Row>> columns,
-                            std::initializer_list<std::pair<const char*, ColumnType>> keys) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& [name, type] : keys) {
-    out.push_back({{"name", name},
-                   {"unit", std::string_view(name) == "field_m" ? "m" : ""},
-                   {"type", std::string(to_string(type))},
-                   {"deterministic", true},
-                   {"key", true},
-                   {"description", "the run's key"}});
-  }
-  for (const auto& c : columns) {
-    if (!c.stored) continue;
-    out.push_back({{"name", std::string(c.name)},
-                   {"unit", std::string(c.unit)},
-                   {"type", std::string(to_string(c.type))},
-                   {"deterministic", c.deterministic},
-                   {"key", false},
-                   {"description", std::string(c.description)}});
-  }
-  return out;
-}
-
-void write_columns_json(const std::string& out) {
-  using T = ColumnType;
-  nlohmann::json runs = columns_json(run_metric_columns(), {{"run_id", T::kText},
-                                                            {"field_m", T::kReal},
-                                                            {"uavs", T::kInteger},
-                                                            {"scenario", T::kInteger},
-                                                            {"scenario_seed", T::kText},
-                                                            {"planner", T::kText}});
-  runs.push_back({{"name", "course"},
-                  {"unit", ""},
-                  {"type", "text"},
-                  {"deterministic", true},
-                  {"key", true},
-                  {"description", "the course file's name; empty in a seeded grid"}});
-  const nlohmann::json doc = {
-      {"runs", runs},
-      {"uavs",
-       columns_json(uav_metric_columns(), {{"run_id", T::kText}, {"uav_index", T::kInteger}})}};
-  write_file_atomically(std::filesystem::path(out) / "columns.json", doc.dump(2) + "\n");
-}
-
 void write_study_json(const std::string& out, const StudySpec& spec, const std::string& settings,
                       const std::string& trajectory) {
   nlohmann::json doc = nlohmann::json::parse(settings);
@@ -292,7 +243,6 @@ void write_study_json(const std::string& out, const StudySpec& spec, const std::
     doc["course_origins"] = origins;
   }
   write_file_atomically(std::filesystem::path(out) / "study.json", doc.dump(2) + "\n");
-  write_columns_json(out);
 }
 
 int run_study_command(StudyOptions& o) {

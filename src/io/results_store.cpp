@@ -20,8 +20,34 @@ namespace {
 
 constexpr const char* kFormat = "uavca-results-1";
 
+// A column of a run's or a UAV's key, which the store holds beside the metric schema's.
+struct KeyColumn {
+  const char* name;
+  ColumnType type;
+  const char* sql;  // its SQL type and constraints
+  const char* description;
+};
+
 // The store's tables: each run's key, then the metric schema's columns (sim/metric_columns.hpp),
 // then the course (a later key column, added last so that older stores keep their order).
+constexpr KeyColumn kRunKey[] = {
+    {"run_id", ColumnType::kText, "TEXT PRIMARY KEY", "the run's id"},
+    {"field_m", ColumnType::kReal, "REAL NOT NULL", "the field's side, in metres"},
+    {"uavs", ColumnType::kInteger, "INTEGER NOT NULL", "UAVs in the run"},
+    {"scenario", ColumnType::kInteger, "INTEGER NOT NULL", "the scenario's index in the grid"},
+    {"scenario_seed", ColumnType::kText, "TEXT NOT NULL", "the seed its scenario was drawn from"},
+    {"planner", ColumnType::kText, "TEXT NOT NULL", "the planner flown"}};
+constexpr KeyColumn kRunCourse[] = {{"course", ColumnType::kText, "TEXT NOT NULL DEFAULT ''",
+                                     "the course file's name; empty in a seeded grid"}};
+constexpr KeyColumn kUavKey[] = {
+    {"run_id", ColumnType::kText, "TEXT NOT NULL", "the run's id"},
+    {"uav_index", ColumnType::kInteger, "INTEGER NOT NULL", "the UAV's place in the scenario"}};
+
+std::string columns_sql(std::span<const KeyColumn> keys) {
+  std::string out;
+  for (const auto& k : keys) out += std::string(", ") + k.name + " " + k.sql;
+  return out;
+}
 template <class Row>
 std::string columns_sql(std::span<const MetricColumn<Row>> columns) {
   std::string out;
@@ -41,23 +67,60 @@ std::string columns_sql(std::span<const MetricColumn<Row>> columns) {
 
 std::string schema_sql() {
   return "CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);\n"
-         "CREATE TABLE IF NOT EXISTS runs(run_id TEXT PRIMARY KEY, field_m REAL NOT NULL, "
-         "uavs INTEGER NOT NULL, scenario INTEGER NOT NULL, scenario_seed TEXT NOT NULL, "
-         "planner TEXT NOT NULL" +
-         columns_sql(run_metric_columns()) +
-         ", course TEXT NOT NULL DEFAULT '');\n"
-         "CREATE TABLE IF NOT EXISTS uavs(run_id TEXT NOT NULL, uav_index INTEGER NOT NULL" +
-         columns_sql(uav_metric_columns()) + ", PRIMARY KEY(run_id, uav_index));\n";
+         "CREATE TABLE IF NOT EXISTS runs(" +
+         columns_sql(kRunKey).substr(2) + columns_sql(run_metric_columns()) +
+         columns_sql(kRunCourse) +
+         ");\n"
+         "CREATE TABLE IF NOT EXISTS uavs(" +
+         columns_sql(kUavKey).substr(2) + columns_sql(uav_metric_columns()) +
+         ", PRIMARY KEY(run_id, uav_index));\n";
 }
 
 // "INSERT INTO table VALUES(?, ..., ?)" for `keys` key columns and the stored metric columns.
 template <class Row>
-std::string insert_sql(const char* table, int keys, std::span<const MetricColumn<Row>> columns) {
+std::string insert_sql(const char* table, std::size_t keys,
+                       std::span<const MetricColumn<Row>> columns) {
   std::string out = std::string("INSERT INTO ") + table + " VALUES(?";
-  const auto n =
-      keys + std::count_if(columns.begin(), columns.end(), [](const auto& c) { return c.stored; });
+  const auto n = std::ptrdiff_t(keys) + std::count_if(columns.begin(), columns.end(),
+                                                      [](const auto& c) { return c.stored; });
   for (std::ptrdiff_t i = 1; i < n; ++i) out += ",?";
   return out + ")";
+}
+
+// columns.json's description of a table: its columns in order, each with its name, unit, type,
+// whether it is deterministic, whether it is part of the key, and what it means.
+nlohmann::json column_json(const char* name, ColumnType type, std::string_view unit,
+                           bool deterministic, bool key, std::string_view description) {
+  return {{"name", name},
+          {"unit", std::string(unit)},
+          {"type", std::string(to_string(type))},
+          {"deterministic", deterministic},
+          {"key", key},
+          {"description", std::string(description)}};
+}
+void add_keys(nlohmann::json& out, std::span<const KeyColumn> keys) {
+  for (const auto& k : keys) {
+    out.push_back(column_json(k.name, k.type, std::string_view(k.name) == "field_m" ? "m" : "",
+                              true, true, k.description));
+  }
+}
+template <class Row>
+void add_metrics(nlohmann::json& out, std::span<const MetricColumn<Row>> columns) {
+  for (const auto& c : columns) {
+    if (!c.stored) continue;
+    out.push_back(column_json(std::string(c.name).c_str(), c.type, c.unit, c.deterministic, false,
+                              c.description));
+  }
+}
+std::string columns_json() {
+  nlohmann::json runs = nlohmann::json::array();
+  add_keys(runs, kRunKey);
+  add_metrics(runs, run_metric_columns());
+  add_keys(runs, kRunCourse);
+  nlohmann::json uavs = nlohmann::json::array();
+  add_keys(uavs, kUavKey);
+  add_metrics(uavs, uav_metric_columns());
+  return nlohmann::json{{"runs", runs}, {"uavs", uavs}}.dump(2) + "\n";
 }
 
 // A failed SQLite call: a write the disk or the file refused (full, read-only, an I/O error) is
@@ -293,8 +356,10 @@ std::size_t ResultsStore::run_count() const {
 void ResultsStore::add(std::span<const RunRecord> records) {
   exec("BEGIN IMMEDIATE;");
   try {
-    Statement run(db_, insert_sql("runs", 7, run_metric_columns()).c_str());
-    Statement uav(db_, insert_sql("uavs", 2, uav_metric_columns()).c_str());
+    Statement run(
+        db_, insert_sql("runs", std::size(kRunKey) + std::size(kRunCourse), run_metric_columns())
+                 .c_str());
+    Statement uav(db_, insert_sql("uavs", std::size(kUavKey), uav_metric_columns()).c_str());
     for (const auto& r : records) {
       const RunMetrics& m = r.metrics;
       const std::string id = r.key.id();
@@ -400,6 +465,7 @@ void ResultsStore::export_csv(const fs::path& dir) const {
   };
   dump("SELECT * FROM runs ORDER BY run_id", dir / "runs.csv");
   dump("SELECT * FROM uavs ORDER BY run_id, uav_index", dir / "uavs.csv");
+  write_file_atomically(dir / "columns.json", columns_json());
 }
 
 }  // namespace uavca

@@ -52,7 +52,8 @@ class ResultsStore {
   void merge_from(const ResultsStore& other);
 
   // runs.csv and uavs.csv, sorted by run id and UAV index (timings are wall time and differ
-  // between runs of the same study; every other column is deterministic).
+  // between runs of the same study; every other column is deterministic), and columns.json:
+  // each column's name, unit, type, whether it is deterministic or a key, and what it means.
   void export_csv(const std::filesystem::path& dir) const;
 
  private:

@@ -16,6 +16,7 @@
 #include "planners/astar/astar_planner.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
+#include "sim/test_support.hpp"
 #include "support/thesis_field.hpp"
 
 namespace uavca {
@@ -135,18 +136,9 @@ double sampled_min_separation(const Trace& t) {
 }
 
 TEST(Dijkstra, FliesAHeadOnEncounterClear) {
-  Scenario s;
-  s.field = {500.0, 5.0};
-  UavMission a;
-  a.id = "a";
-  a.start = {100, 250};
-  a.waypoints = {{400, 250}};
-  a.spec.max_turn_rate_rad_s = deg_to_rad(22.0);
-  UavMission b = a;
-  b.id = "b";
-  b.start = {400, 250};
-  b.waypoints = {{100, 250}};
-  s.uavs = {a, b};
+  const Scenario s =
+      testing_support::scenario({testing_support::uav("a", {100, 250}, {{400, 250}}),
+                                 testing_support::uav("b", {400, 250}, {{100, 250}})});
   const Preset preset;
   const RunOutput out = simulate(s, preset, find_planner("dijkstra")->configure({}),
                                  {"dijkstra", /*record_trace=*/true});
