@@ -4,28 +4,27 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
 
 #include "check/trace_check.hpp"
 #include "commands.hpp"
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "core/limits.hpp"
 #include "external_script.hpp"
 #include "io/course_folder.hpp"
-#include "io/replay_html.hpp"
 #include "io/results_store.hpp"
+#include "io/study_folder.hpp"
 #include "io/trace_json.hpp"
 #include "planners/registry.hpp"
 #include "run_options.hpp"
 #include "sim/simulator.hpp"
+#include "study/flown_again.hpp"
+#include "study/study_plan.hpp"
+#include "study/study_presets.hpp"
 #include "study/study_runner.hpp"
+#include "study/study_settings.hpp"
 #include "study_ranks.hpp"
 
 namespace uavca::app {
@@ -45,7 +44,7 @@ struct StudyOptions {
   std::vector<std::string> grid_options_given;  // --uavs, --fields, ..., for --courses to refuse
 };
 
-std::pair<int, int> parse_shard(const std::string& text) {
+Shard parse_shard(const std::string& text) {
   int k = 0, n = 0;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n) {
@@ -79,29 +78,6 @@ std::function<void(const RunKey&, const Scenario&, const RunOutput&)> check_hook
   return [&preset](const RunKey& key, const Scenario& scenario, const RunOutput& run) {
     check_traced_run(key, scenario, preset, run);
   };
-}
-
-// What gives a stored run its meaning besides its key: a store holds runs of one setting only.
-std::string settings_json(const StudySpec& spec, const Preset& preset,
-                          const std::vector<ParamOverride>& planner_overrides) {
-  nlohmann::json params = nlohmann::json::object();
-  for (const auto& p : preset.describe()) params[p.name] = p.value;
-  // The planners' parameters as run: the preset's, then --set's over them.
-  nlohmann::json planner = nlohmann::json::object();
-  for (const auto& o : preset.planner_defaults) planner[o.key] = o.value;
-  for (const auto& o : planner_overrides) planner[o.key] = o.value;
-  nlohmann::json settings{{"seed", std::to_string(spec.seed)},
-                          {"preset", preset.name},
-                          {"params", params},
-                          {"planner_params", planner}};
-  if (!spec.courses.empty()) {
-    // Which files, and what they held: an edited, added or removed course is another study.
-    nlohmann::json courses = nlohmann::json::object();
-    for (const auto& c : spec.courses) courses[c.name] = std::to_string(c.digest);
-    settings["courses"] = courses;
-    settings.erase("seed");  // nothing is drawn
-  }
-  return settings.dump();
 }
 
 std::string clock_text(double s) {
@@ -138,111 +114,15 @@ class ProgressPrinter {
 
 int run_report(const std::string& dir);
 
-// A stored run flown again with its trace recorded (runs are deterministic), as trace JSON.
-std::string fly_again_with_trace(const RunKey& key, const StudySpec& spec, const Preset& preset,
-                                 const PlannerFactory& factory) {
-  const Scenario scenario = scenario_of(spec, preset, key);
-  const RunOutput run = simulate(scenario, preset, factory, {key.planner, true});
-  return trace_to_json(scenario, preset, run.metrics, *run.trace);
-}
-
-// Fig. 4.10: the trajectories of one run. The run is flown again with its trace recorded (runs
-// are deterministic) and written to DIR/traces/; returns its file name inside DIR, or "".
-std::string write_trajectory_trace(const ResultsStore& store, const StudySpec& spec,
-                                   const Preset& preset, const PlannerFactories& factories,
-                                   const std::string& out) {
-  // The first avoiding planner of the study, or the baseline when it is alone.
-  const auto chosen = std::find_if(factories.begin(), factories.end(),
-                                   [](const auto& f) { return f.first != "none"; });
-  const auto& [planner, factory] = chosen != factories.end() ? *chosen : factories.front();
-  const auto key = store.worst_run(planner);
-  if (!key) return "";
-  std::filesystem::create_directories(std::filesystem::path(out) / "traces");
-  const std::string name = "traces/" + key->id() + ".json";
-  write_file_atomically(std::filesystem::path(out) / name,
-                        fly_again_with_trace(*key, spec, preset, factory));
-  return name;
-}
-
-// Replays of each configuration's worst runs (most crashes, largest deviation) for the report's
-// index.html: each run flown again with its trace (runs are deterministic), written to
-// DIR/replays/, and listed in DIR/replays.json.
-void write_replays(const ResultsStore& store, const StudySpec& spec, const Preset& preset,
-                   const PlannerFactories& factories, const std::string& out) {
-  const std::filesystem::path dir = std::filesystem::path(out) / "replays";
-  std::filesystem::create_directories(dir);
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& notable : store.notable_runs()) {
-    const RunKey& key = notable.key;
-    const auto factory = std::find_if(factories.begin(), factories.end(),
-                                      [&](const auto& f) { return f.first == key.planner; });
-    if (factory == factories.end()) continue;  // a planner of an earlier grid on this DIR
-    const std::string file = "replays/" + key.id() + ".html";
-    if (!std::filesystem::exists(std::filesystem::path(out) / file)) {
-      write_file_atomically(
-          std::filesystem::path(out) / file,
-          replay_html(fly_again_with_trace(key, spec, preset, factory->second), key.id()).html);
-    }
-    list.push_back({{"run_id", key.id()},
-                    {"course", key.course},
-                    {"field_m", key.field_m},
-                    {"uavs", key.uavs},
-                    {"planner", key.planner},
-                    {"scenario", key.scenario},
-                    {"why", notable.why},
-                    {"file", file}});
-  }
-  write_file_atomically(std::filesystem::path(out) / "replays.json", list.dump(2) + "\n");
-}
-
-void write_study_json(const std::string& out, const StudySpec& spec, const std::string& settings,
-                      const std::string& trajectory) {
-  nlohmann::json doc = nlohmann::json::parse(settings);
-  if (!trajectory.empty()) doc["trajectory_trace"] = trajectory;
-  doc["planners"] = spec.planners;
-  // What the registry says of each, for the report: its family and its colour.
-  nlohmann::json about = nlohmann::json::object();
-  for (const auto& name : spec.planners) {
+// What the registry says of each of the study's planners, for study.json.
+std::vector<PlannerAbout> planners_about(const std::vector<std::string>& names) {
+  std::vector<PlannerAbout> about;
+  for (const auto& name : names) {
     if (const PlannerEntry* e = find_planner(name)) {
-      about[name] = {{"family", std::string(to_string(e->family))},
-                     {"colour", e->colour},
-                     {"source", e->source}};
+      about.push_back({name, std::string(to_string(e->family)), e->colour, e->source});
     }
   }
-  doc["planner_info"] = about;
-  if (spec.courses.empty()) {
-    doc["uavs"] = spec.uav_counts;
-    doc["fields"] = spec.fields_m;
-    doc["scenarios"] = spec.scenarios;
-  } else {
-    // The configurations the courses make; how many courses each holds varies.
-    std::vector<int> uavs;
-    std::vector<double> fields;
-    nlohmann::json names = nlohmann::json::array();
-    for (const auto& c : spec.courses) {
-      uavs.push_back(int(c.scenario.uavs.size()));
-      fields.push_back(c.scenario.field.size_m);
-      names.push_back(c.name);
-    }
-    std::sort(uavs.begin(), uavs.end());
-    std::sort(fields.begin(), fields.end());
-    uavs.erase(std::unique(uavs.begin(), uavs.end()), uavs.end());
-    fields.erase(std::unique(fields.begin(), fields.end()), fields.end());
-    doc["uavs"] = uavs;
-    doc["fields"] = fields;
-    doc["courses"] = names;
-    // Where they came from: the folder, and where each course lies on the earth (its header's
-    // north-west corner, else its points' bounding box).
-    doc["courses_folder"] = spec.courses_folder;
-    nlohmann::json origins = nlohmann::json::object();
-    for (const auto& c : spec.courses) {
-      if (c.scenario.north_west) {
-        origins[c.name] = {c.scenario.north_west->lat_deg, c.scenario.north_west->lon_deg};
-      }
-    }
-    doc["course_origins"] = origins;
-  }
-  write_file_atomically(std::filesystem::path(out) / "study.json", doc.dump(2) + "\n");
+  return about;
 }
 
 int run_study_command(StudyOptions& o) {
@@ -250,24 +130,11 @@ int run_study_command(StudyOptions& o) {
   std::vector<ParamOverride> planner_overrides;
   const Preset preset = o.run.resolve(&planner_overrides);
   spec.preset = preset.name;
-  if (preset.name == "compare") {
-    std::vector<std::string> every_planner;
-    for (const auto& e : planner_registry()) every_planner.push_back(e.name);
-    const StudySpec compare = compare_study(std::move(every_planner));
-    if (!o.planners_given) spec.planners = compare.planners;
-    if (!o.uavs_given) spec.uav_counts = compare.uav_counts;
-    if (!o.out_given) o.out = "results-compare";
-  }
-  if (spec.planners.empty()) throw InputError("--planners: give at least one planner");
+  std::vector<std::string> every_planner;
+  for (const auto& e : planner_registry()) every_planner.push_back(e.name);
+  apply_study_preset(spec, {o.planners_given, o.uavs_given, o.out_given}, every_planner, o.out);
   if (o.jobs < 1) throw InputError("--jobs must be at least 1");
-  for (const int n : spec.uav_counts) {
-    if (n < 1)
-      throw InputError("--uavs: every UAV count must be at least 1, got " + std::to_string(n));
-  }
-  for (const double f : spec.fields_m) {
-    if (!(f > 0.0)) throw InputError("--fields: a field size must be positive");
-  }
-  if (spec.scenarios < 1) throw InputError("--scenarios must be at least 1");
+  check_grid(spec);
   if (!o.courses.empty()) {
     if (!o.grid_options_given.empty()) {
       throw InputError("--courses gives the study's scenarios, so " + o.grid_options_given.front() +
@@ -276,63 +143,36 @@ int run_study_command(StudyOptions& o) {
     spec.courses = read_course_folder(o.courses, preset.world);
     spec.courses_folder = std::filesystem::absolute(o.courses).lexically_normal().string();
   }
-  std::sort(spec.uav_counts.begin(), spec.uav_counts.end());
-  spec.uav_counts.erase(std::unique(spec.uav_counts.begin(), spec.uav_counts.end()),
-                        spec.uav_counts.end());
-
-  // Every configuration within the limits before a run starts (core/limits.hpp), and the
-  // grid itself: its run list is allocated whole.
-  const double grid_runs = spec.courses.empty()
-                               ? double(spec.fields_m.size()) * double(spec.uav_counts.size()) *
-                                     double(spec.scenarios) * double(spec.planners.size())
-                               : double(spec.courses.size()) * double(spec.planners.size());
-  check_limit(Limit::kRuns, grid_runs, "runs in the study");
-  if (spec.courses.empty()) {
-    for (const double f : spec.fields_m) {
-      for (const int n : spec.uav_counts) {
-        check_run_limits(std::size_t(n), {f, preset.world.cell_m}, preset.sim, false);
-      }
-    }
-  }
-  for (const auto& c : spec.courses) {
-    check_run_limits(c.scenario.uavs.size(), c.scenario.field, preset.sim, false);
-  }
+  check_study_limits(spec, preset);
   const PlannerFactories factories =
       configure_planners(spec.planners, planner_overrides, preset.planner_defaults);
-
-  std::vector<RunKey> runs = enumerate_runs(spec);
-  if (!o.shard.empty()) {
-    const auto [k, n] = parse_shard(o.shard);
-    runs = shard_of(runs, k, n);
-  }
+  const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
 
   // Rank 0 (the only rank without MPI) owns the store and decides what is left to run.
   StudyRanks ranks;
-  const std::string settings = settings_json(spec, preset, planner_overrides);
+  const std::string settings = study_settings_json(spec, preset, planner_overrides);
   std::optional<ResultsStore> store;
-  std::vector<std::uint32_t> pending;
+  StudyPlan plan;
   bool ok = true;
   std::string error;
   if (ranks.coordinator()) {
     try {
       store.emplace(o.out);
-      store->bind_settings(settings);
-      const auto finished = store->finished_run_ids();
-      for (std::size_t i = 0; i < runs.size(); ++i) {
-        if (!finished.contains(runs[i].id())) pending.push_back(std::uint32_t(i));
-      }
+      plan = plan_study(spec, shard, settings, *store);
     } catch (const InputError& e) {
       ok = false;
       error = e.what();
     }
+  } else {
+    plan.runs = runs_of(spec, shard);  // what rank 0's indices point into
   }
-  const std::vector<std::uint32_t> share = ranks.deal(pending, ok);
+  const std::vector<std::uint32_t> share = ranks.deal(plan.pending, ok);
   if (!ok) {
     if (ranks.coordinator()) throw InputError(error);
     return 2;
   }
   std::vector<RunKey> mine;
-  for (const std::uint32_t i : share) mine.push_back(runs[i]);
+  for (const std::uint32_t i : share) mine.push_back(plan.runs[i]);
 
   if (!ranks.coordinator()) {
     try {
@@ -348,12 +188,12 @@ int run_study_command(StudyOptions& o) {
     return 0;
   }
 
-  std::fprintf(stderr,
-               "study: %zu runs in the grid, %zu already in %s, %zu to do on %d workers%s\n",
-               runs.size(), runs.size() - pending.size(), o.out.c_str(), pending.size(), o.jobs,
-               ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
+  std::fprintf(
+      stderr, "study: %zu runs in the grid, %zu already in %s, %zu to do on %d workers%s\n",
+      plan.runs.size(), plan.runs.size() - plan.pending.size(), o.out.c_str(), plan.pending.size(),
+      o.jobs, ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
   try {
-    ProgressPrinter progress(runs.size() - pending.size());
+    ProgressPrinter progress(plan.runs.size() - plan.pending.size());
     std::size_t stored = 0;
     const auto started = std::chrono::steady_clock::now();
     const auto keep = [&](std::vector<RunRecord>&& batch) {
@@ -361,7 +201,7 @@ int run_study_command(StudyOptions& o) {
       stored += batch.size();
     };
     const auto report_progress = [&] {
-      progress({stored, pending.size(),
+      progress({stored, plan.pending.size(),
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
     };
     StudyCallbacks callbacks;
@@ -384,9 +224,13 @@ int run_study_command(StudyOptions& o) {
   }
 
   store->export_csv(o.out);
-  const std::string trajectory = write_trajectory_trace(*store, spec, preset, factories, o.out);
-  write_study_json(o.out, spec, settings, trajectory);
-  write_replays(*store, spec, preset, factories, o.out);
+  const auto fly = [&](const RunKey& key) { return fly_again(key, spec, preset, factories); };
+  std::string trajectory;
+  if (const auto key = trajectory_run(*store, spec)) {
+    trajectory = write_trajectory_trace(o.out, fly(*key), preset);
+  }
+  write_study_json(o.out, spec, settings, planners_about(spec.planners), trajectory);
+  write_replays(o.out, replay_runs(*store, spec), fly, preset);
   std::fprintf(stderr, "study: %zu runs stored in %s/results.sqlite (runs.csv, uavs.csv)\n",
                store->run_count(), o.out.c_str());
   return o.report ? run_report(o.out) : 0;

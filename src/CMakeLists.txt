@@ -41,7 +41,8 @@ uavca_module(link SOURCES link/frame.cpp link/messages.cpp link/udp.cpp link/mis
              link/avoidance_link.cpp link/simulated_fleet.cpp
              DEPS uavca::sim PkgConfig::GEOGRAPHICLIB)
 uavca_module(check SOURCES check/trace_check.cpp DEPS uavca::core nlohmann_json::nlohmann_json)
-uavca_module(study SOURCES study/study_spec.cpp study/study_runner.cpp DEPS uavca::sim Threads::Threads)
+uavca_module(study SOURCES study/study_spec.cpp study/study_presets.cpp study/study_settings.cpp study/study_plan.cpp
+             study/study_runner.cpp study/flown_again.cpp DEPS uavca::sim Threads::Threads nlohmann_json::nlohmann_json)
 # The replay viewer's template is compiled in, so a replay needs nothing beside the binary.
 # Reading it is not a dependency by itself: without this, an edited viewer would not be rebuilt.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/replay.html)
@@ -60,6 +61,6 @@ foreach(offset RANGE 0 ${uavca_viewer_length} 16000)
 endforeach()
 configure_file(io/viewer_template.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp @ONLY)
 uavca_module(io SOURCES io/scenario_json.cpp io/result_json.cpp io/trace_json.cpp
-             io/results_store.cpp io/replay_pack.cpp io/replay_html.cpp io/course_file.cpp io/course_folder.cpp io/qgc_wpl.cpp io/kml.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp
+             io/results_store.cpp io/study_folder.cpp io/replay_pack.cpp io/replay_html.cpp io/course_file.cpp io/course_folder.cpp io/qgc_wpl.cpp io/kml.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_template.cpp
              DEPS uavca::sim uavca::study nlohmann_json::nlohmann_json SQLite::SQLite3 ZLIB::ZLIB
              PkgConfig::GEOGRAPHICLIB)

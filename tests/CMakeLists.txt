@@ -72,6 +72,9 @@ target_compile_definitions(uavca_sim_test PRIVATE UAVCA_SOURCE_DIR="${PROJECT_SO
 # The random-encounter properties fly fewer draws where everything runs slower.
 target_compile_definitions(uavca_sim_test PRIVATE UAVCA_TEST_SLOWDOWN=${uavca_slowdown})
 
+uavca_test(uavca_study_test SOURCES study/study_spec_test.cpp study/study_resume_test.cpp
+  DEPS uavca::study uavca::planners)
+
 uavca_test(uavca_io_test
   SOURCES io/scenario_json_test.cpp io/result_json_test.cpp io/trace_json_test.cpp io/course_file_test.cpp io/qgc_wpl_test.cpp io/kml_test.cpp
           io/replay_pack_test.cpp

@@ -394,7 +394,7 @@ std::optional<RunKey> ResultsStore::worst_run(const std::string& planner) const 
                 q.text(3)};
 }
 
-std::vector<ResultsStore::NotableRun> ResultsStore::notable_runs() const {
+std::vector<NotableRun> ResultsStore::notable_runs() const {
   std::vector<NotableRun> out;
   const auto pick = [&](const char* order, const char* why) {
     // The first run of each configuration under `order` (ties: the smaller run id).

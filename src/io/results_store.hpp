@@ -11,42 +11,31 @@
 #include <string>
 #include <vector>
 
-#include "study/study_runner.hpp"
+#include "study/study_store.hpp"
 
 struct sqlite3;
 
 namespace uavca {
 
-class ResultsStore {
+class ResultsStore final : public StudyStore {
  public:
   // Opens (creating if needed) DIR/results.sqlite. Throws InputError when the folder cannot be
-  // used or the file is not a uavca store.
+  // used or the file is not a uavca store; WriteError when the disk refuses it.
   explicit ResultsStore(const std::filesystem::path& dir);
-  ~ResultsStore();
+  ~ResultsStore() override;
   ResultsStore(const ResultsStore&) = delete;
   ResultsStore& operator=(const ResultsStore&) = delete;
 
-  // Records the settings on first use; afterwards throws InputError if `settings_json` differs
-  // from what the store holds (naming the first setting that differs).
-  void bind_settings(const std::string& settings_json);
+  void bind_settings(const std::string& settings_json) override;
   [[nodiscard]] std::string settings() const;  // empty for a new store
 
-  [[nodiscard]] std::set<std::string> finished_run_ids() const;
-  // Commits the runs and their UAVs in one transaction; a run id already stored is an error.
-  void add(std::span<const RunRecord> records);
-  [[nodiscard]] std::size_t run_count() const;
+  [[nodiscard]] std::set<std::string> finished_run_ids() const override;
+  // One transaction: a study killed at any moment leaves the batch wholly stored or not at all.
+  void add(std::span<const RunRecord> records) override;
+  [[nodiscard]] std::size_t run_count() const override;
 
-  // The stored run of `planner` with the most crashed UAVs (then conflicts) among the largest
-  // UAV count of the smallest field: the kind of failure the thesis shows in Fig. 4.10.
-  [[nodiscard]] std::optional<RunKey> worst_run(const std::string& planner) const;
-
-  // For each configuration (field, UAV count, planner): the run with the most crashed UAVs
-  // (then conflicts) and the run with the largest deviation ratio, each once, in run-id order.
-  struct NotableRun {
-    RunKey key;
-    std::string why;  // "most crashes" or "largest deviation"
-  };
-  [[nodiscard]] std::vector<NotableRun> notable_runs() const;
+  [[nodiscard]] std::optional<RunKey> worst_run(const std::string& planner) const override;
+  [[nodiscard]] std::vector<NotableRun> notable_runs() const override;
 
   // Copies every run of `other` in; throws InputError on mismatched settings or a duplicate run.
   void merge_from(const ResultsStore& other);

@@ -8,17 +8,11 @@
 #include <vector>
 
 #include "plan/planner.hpp"
-#include "sim/metrics.hpp"
 #include "sim/simulator.hpp"
+#include "study/run_record.hpp"
 #include "study/study_spec.hpp"
 
 namespace uavca {
-
-struct RunRecord {
-  RunKey key;
-  std::uint64_t scenario_seed = 0;
-  RunMetrics metrics;
-};
 
 struct StudyProgress {
   std::size_t done = 0;

@@ -1,20 +1,49 @@
 #include "study/study_spec.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <string>
 
 #include "core/error.hpp"
+#include "core/limits.hpp"
 #include "core/rng.hpp"
+#include "sim/simulator.hpp"
 #include "world/generator.hpp"
 
 namespace uavca {
 
-StudySpec compare_study(std::vector<std::string> planners) {
-  StudySpec spec;
-  spec.planners = std::move(planners);
-  spec.uav_counts = {2, 4, 8, 16, 32};
-  spec.preset = "compare";
-  return spec;
+void check_grid(StudySpec& spec) {
+  if (spec.planners.empty()) throw InputError("--planners: give at least one planner");
+  for (const int n : spec.uav_counts) {
+    if (n < 1)
+      throw InputError("--uavs: every UAV count must be at least 1, got " + std::to_string(n));
+  }
+  for (const double f : spec.fields_m) {
+    if (!(f > 0.0)) throw InputError("--fields: a field size must be positive");
+  }
+  if (spec.scenarios < 1) throw InputError("--scenarios must be at least 1");
+  std::sort(spec.uav_counts.begin(), spec.uav_counts.end());
+  spec.uav_counts.erase(std::unique(spec.uav_counts.begin(), spec.uav_counts.end()),
+                        spec.uav_counts.end());
+}
+
+void check_study_limits(const StudySpec& spec, const Preset& preset) {
+  const double grid_runs = spec.courses.empty()
+                               ? double(spec.fields_m.size()) * double(spec.uav_counts.size()) *
+                                     double(spec.scenarios) * double(spec.planners.size())
+                               : double(spec.courses.size()) * double(spec.planners.size());
+  check_limit(Limit::kRuns, grid_runs, "runs in the study");
+  if (spec.courses.empty()) {
+    for (const double f : spec.fields_m) {
+      for (const int n : spec.uav_counts) {
+        check_run_limits(std::size_t(n), {f, preset.world.cell_m}, preset.sim, false);
+      }
+    }
+  }
+  for (const auto& c : spec.courses) {
+    check_run_limits(c.scenario.uavs.size(), c.scenario.field, preset.sim, false);
+  }
 }
 
 std::string RunKey::id() const {

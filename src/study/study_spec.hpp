@@ -35,10 +35,6 @@ struct StudySpec {
   std::vector<GivenScenario> courses;
 };
 
-// The comparison study (`uavca study --preset compare`): every planner of the registry (the
-// caller's list: `study` does not know the registry), on the thesis grid and 32 UAVs.
-[[nodiscard]] StudySpec compare_study(std::vector<std::string> planners);
-
 struct RunKey {
   double field_m = 500.0;
   int uavs = 2;
@@ -51,6 +47,14 @@ struct RunKey {
   [[nodiscard]] std::string id() const;
   friend bool operator==(const RunKey&, const RunKey&) = default;
 };
+
+// Checks the grid (at least one planner and scenario, UAV counts of at least 1, positive
+// fields; InputError naming the option otherwise) and sorts the UAV counts, dropping repeats.
+void check_grid(StudySpec& spec);
+
+// Every configuration within the limits (core/limits.hpp) before a run starts, and the grid
+// itself: its run list is allocated whole.
+void check_study_limits(const StudySpec& spec, const Preset& preset);
 
 // Every run of the grid in its fixed order: field, UAV count, scenario, planner; with courses,
 // course (in the given order), planner.

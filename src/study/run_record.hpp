@@ -1,0 +1,16 @@
+#pragma once
+// One finished run of a study: its key, the number its scenario was made from, and its metrics.
+#include <cstdint>
+
+#include "sim/metrics.hpp"
+#include "study/study_spec.hpp"
+
+namespace uavca {
+
+struct RunRecord {
+  RunKey key;
+  std::uint64_t scenario_seed = 0;  // or a given scenario's digest
+  RunMetrics metrics;
+};
+
+}  // namespace uavca

@@ -1,0 +1,29 @@
+#include "study/study_settings.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace uavca {
+
+std::string study_settings_json(const StudySpec& spec, const Preset& preset,
+                                const std::vector<ParamOverride>& planner_overrides) {
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& p : preset.describe()) params[p.name] = p.value;
+  // The planners' parameters as run: the preset's, then --set's over them.
+  nlohmann::json planner = nlohmann::json::object();
+  for (const auto& o : preset.planner_defaults) planner[o.key] = o.value;
+  for (const auto& o : planner_overrides) planner[o.key] = o.value;
+  nlohmann::json settings{{"seed", std::to_string(spec.seed)},
+                          {"preset", preset.name},
+                          {"params", params},
+                          {"planner_params", planner}};
+  if (!spec.courses.empty()) {
+    // Which files, and what they held: an edited, added or removed course is another study.
+    nlohmann::json courses = nlohmann::json::object();
+    for (const auto& c : spec.courses) courses[c.name] = std::to_string(c.digest);
+    settings["courses"] = courses;
+    settings.erase("seed");  // nothing is drawn
+  }
+  return settings.dump();
+}
+
+}  // namespace uavca
