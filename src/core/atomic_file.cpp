@@ -36,21 +36,21 @@ void write_file_atomically(const fs::path& path, std::string_view content) {
          std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError("cannot write '" + tmp.string() + "'");
+    if (!out) throw WriteError("cannot write '" + tmp.string() + "'");
     out.write(content.data(), std::streamsize(content.size()));
     out.flush();
     if (!out) {
       out.close();
       std::error_code ec;
       fs::remove(tmp, ec);
-      throw InputError("failed writing '" + path.string() + "'");
+      throw WriteError("failed writing '" + path.string() + "'");
     }
   }
   std::error_code ec;
   fs::rename(tmp, path, ec);
   if (ec) {
     fs::remove(tmp, ec);
-    throw InputError("cannot write '" + path.string() + "': " + ec.message());
+    throw WriteError("cannot write '" + path.string() + "': " + ec.message());
   }
 }
 

@@ -1,6 +1,7 @@
 #include "study/flown_again.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "core/error.hpp"
 

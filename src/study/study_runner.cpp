@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "core/error.hpp"
@@ -21,7 +22,7 @@ void run_study(std::span<const RunKey> runs, const StudySpec& spec, const Preset
     for (const auto& [n, f] : planners) {
       if (n == name) return f;
     }
-    throw InputError("no factory for planner '" + name + "'");
+    throw std::logic_error("run_study: no factory for planner '" + name + "'");
   };
 
   std::atomic<std::size_t> next{0};

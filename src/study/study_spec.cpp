@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -96,7 +97,7 @@ Scenario scenario_of(const StudySpec& spec, const Preset& preset, const RunKey& 
   if (!key.course.empty()) {
     const auto c = std::size_t(key.scenario);
     if (c >= spec.courses.size() || spec.courses[c].name != key.course) {
-      throw InputError("run " + key.id() + ": the study has no course '" + key.course + "'");
+      throw std::logic_error("run " + key.id() + ": the study has no course '" + key.course + "'");
     }
     return spec.courses[c].scenario;
   }

@@ -169,7 +169,7 @@ MdpDecision mdp_decide(const Policy& policy, const MdpParams& params, const Plan
 MdpPlanner::MdpPlanner(const MdpParams& params, std::shared_ptr<const Policy> policy)
     : params_(params), policy_(std::move(policy)) {
   params_.validate();
-  if (!policy_) throw InputError("MDP planner: no policy");
+  if (!policy_) throw std::logic_error("MDP planner: no policy");
   check_same_model(params_, policy_->params());
 }
 
