@@ -200,6 +200,7 @@ class Checker {
     out_.uavs = uavs_.size();
     if (!samples_well_formed()) return std::move(out_);
     fly_ticks();
+    closest_approach();
     decision_steps();
     compare_crashes();
     waypoints();
@@ -355,6 +356,7 @@ class Checker {
           recorded_conflicts_[tick_of(c.at(0).get<double>())] += c.at(1).get<std::int64_t>();
         }
       }
+      if (trace.contains("closest_approach")) read_closest_approach(trace.at("closest_approach"));
       for (const auto& c : metrics_.at("crash_events")) {
         const std::string a = c.at("uav_a").get<std::string>();
         const std::string b = c.at("uav_b").get<std::string>();
@@ -370,6 +372,23 @@ class Checker {
       throw InputError(where_ + ": malformed trace (" + e.what() + ")");
     }
     out_.uavs = uavs_.size();
+  }
+
+  // The trace's closest approach (version 2; null when no two UAVs share a tick).
+  void read_closest_approach(const json& ca) {
+    ca_recorded_ = true;
+    if (ca.is_null()) return;
+    const std::string a = ca.at("uav_a").get<std::string>();
+    const std::string b = ca.at("uav_b").get<std::string>();
+    if (!index_of_.contains(a) || !index_of_.contains(b)) {
+      throw InputError(where_ + ": the closest approach names an unknown UAV");
+    }
+    ca_ = RecordedApproach{
+        index_of_.at(a),
+        index_of_.at(b),
+        ca.at("time_s").get<double>(),
+        ca.at("distance_m").get<double>(),
+        {ca.at("position_m").at(0).get<double>(), ca.at("position_m").at(1).get<double>()}};
   }
 
   [[nodiscard]] long tick_of(double t_s) const { return std::lround(t_s / s_.tick_s); }
@@ -562,6 +581,69 @@ class Checker {
                            : std::to_string(sure) + ".." + std::to_string(possible),
           "pairs within " + text(kPairSlack_m) + " m of the conflict distance may go either way",
           "conflicts at a step");
+    }
+  }
+
+  // ---- The closest approach at the samples ------------------------------------------------------
+  // Every pair of UAVs at every sample both have (sample i is tick i), as the planar distance
+  // between the recorded positions: the least of them is what the trace's closest_approach must
+  // say, and its pair must be that close at its tick, with the midpoint between them. Both sides
+  // measure the same recorded millimetres, so they agree to the last bits.
+  void closest_approach() {
+    if (!ca_recorded_) return;  // a version 1 trace has none
+    std::optional<std::tuple<double, std::size_t, std::size_t, std::size_t>> least;
+    for (std::size_t a = 0; a < uavs_.size(); ++a) {
+      for (std::size_t b = a + 1; b < uavs_.size(); ++b) {
+        const std::size_t shared = std::min(uavs_[a].t_s.size(), uavs_[b].t_s.size());
+        for (std::size_t k = 0; k < shared; ++k) {
+          const auto here = std::tuple{distance(uavs_[a].p_m[k], uavs_[b].p_m[k]), a, b, k};
+          if (!least || here < *least) least = here;
+        }
+      }
+    }
+    const auto describe = [&](std::size_t a, std::size_t b, double d, double t) {
+      return text(d) + " m, " + uavs_[a].id + "-" + uavs_[b].id + " at t=" + text(t) + " s";
+    };
+    if (!ca_ || !least) {
+      if (ca_ || least) {
+        add("closest_approach",
+            ca_ ? describe(ca_->a, ca_->b, ca_->distance_m, ca_->time_s) : "null",
+            least ? describe(std::get<1>(*least), std::get<2>(*least), std::get<0>(*least),
+                             time_of(long(std::get<3>(*least))))
+                  : "null (no two UAVs share a tick)",
+            "exact");
+      }
+      return;
+    }
+    const auto [d, a, b, k] = *least;
+    const double tol = kExactRelative * std::max(1.0, d);
+    if (std::abs(ca_->distance_m - d) > tol) {
+      add("closest_approach.distance_m", describe(ca_->a, ca_->b, ca_->distance_m, ca_->time_s),
+          describe(a, b, d, time_of(long(k))), "1e-9 relative");
+    }
+    // The recorded pair at the recorded tick: both there, that far apart, the midpoint between.
+    const long at = tick_of(ca_->time_s);
+    const UavTrack& ua = uavs_[ca_->a];
+    const UavTrack& ub = uavs_[ca_->b];
+    if (ca_->a == ca_->b || at < 0 || std::abs(ca_->time_s - time_of(at)) > kTimeSlack_s ||
+        std::size_t(at) >= std::min(ua.t_s.size(), ub.t_s.size())) {
+      add("closest_approach (pair and tick)",
+          describe(ca_->a, ca_->b, ca_->distance_m, ca_->time_s),
+          "no sample of both UAVs at that tick", "two UAVs sampled at one tick");
+      return;
+    }
+    const Vec2 pa = ua.p_m[std::size_t(at)], pb = ub.p_m[std::size_t(at)];
+    const double apart = distance(pa, pb);
+    if (std::abs(apart - ca_->distance_m) > tol) {
+      add("closest_approach (pair and tick)",
+          describe(ca_->a, ca_->b, ca_->distance_m, ca_->time_s),
+          text(apart) + " m between them there", "1e-9 relative");
+    }
+    const Vec2 mid = (pa + pb) * 0.5;
+    if (distance(mid, ca_->position_m) > tol) {
+      add("closest_approach.position_m",
+          "(" + text(ca_->position_m.x) + ", " + text(ca_->position_m.y) + ")",
+          "(" + text(mid.x) + ", " + text(mid.y) + "), halfway between them", "1e-9 relative");
     }
   }
 
@@ -1066,6 +1148,14 @@ class Checker {
     std::string status;
   };
   std::vector<TracePlanRef> plans_;
+  struct RecordedApproach {
+    std::size_t a = 0, b = 0;
+    double time_s = 0.0;
+    double distance_m = 0.0;
+    Vec2 position_m;
+  };
+  bool ca_recorded_ = false;
+  std::optional<RecordedApproach> ca_;
   bool passes_recorded_ = false;
   bool calls_recorded_ = false;
   std::vector<Event> recorded_crashes_;

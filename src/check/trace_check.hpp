@@ -12,7 +12,8 @@
 // flown, the deviation ratios, the missions completed and the run's duration, each waypoint
 // counted as reached (where the rule allows it, at the miss distance recorded, none that it
 // surely counts left out), and the planner calls and fallbacks (at decision steps of UAVs
-// avoiding, numbering what the metrics say, each plan among them).
+// avoiding, numbering what the metrics say, each plan among them), and the closest approach at
+// the samples (version 2 traces).
 #include <cstddef>
 #include <nlohmann/json_fwd.hpp>
 #include <string>

@@ -1,8 +1,11 @@
 #include "io/trace_json.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
@@ -63,6 +66,71 @@ class Text {
 };
 
 }  // namespace
+
+std::optional<SampledApproach> closest_sampled_approach(const Trace& trace) {
+  // Each UAV's positions by tick, as written (the tick of a sample is its written time over
+  // tick_s, rounded); of two samples at one tick the later counts.
+  struct AtTick {
+    long long tick;
+    Vec2 position_m;
+  };
+  std::vector<std::vector<AtTick>> tracks;
+  long long first = std::numeric_limits<long long>::max();
+  long long last = std::numeric_limits<long long>::min();
+  for (const auto& samples : trace.samples) {
+    auto& track = tracks.emplace_back();
+    for (const TraceSample& s : samples) {
+      const auto k = static_cast<long long>(std::nearbyint(mm(s.time_s) / trace.tick_s));
+      const Vec2 p{mm(s.position_m.x), mm(s.position_m.y)};
+      if (!track.empty() && track.back().tick == k) {
+        track.back().position_m = p;
+      } else {
+        track.push_back({k, p});
+      }
+      first = std::min(first, k);
+      last = std::max(last, k);
+    }
+  }
+  // The least (distance, first UAV, second UAV, tick): a tick's UAVs sorted by x, each pair
+  // measured only while their x are no farther apart than the least distance so far. A pair at
+  // that distance always is (|dx| <= hypot(dx, dy)); the slack covers hypot's last bit.
+  constexpr double kSlack_m = 1e-9;
+  std::optional<std::tuple<double, std::size_t, std::size_t, long long>> best;
+  std::vector<std::size_t> cursor(tracks.size(), 0);
+  std::vector<std::pair<Vec2, std::size_t>> present;
+  for (long long k = first; k <= last; ++k) {
+    present.clear();
+    for (std::size_t u = 0; u < tracks.size(); ++u) {
+      while (cursor[u] < tracks[u].size() && tracks[u][cursor[u]].tick < k) ++cursor[u];
+      if (cursor[u] < tracks[u].size() && tracks[u][cursor[u]].tick == k) {
+        present.emplace_back(tracks[u][cursor[u]].position_m, u);
+      }
+    }
+    std::sort(present.begin(), present.end(),
+              [](const auto& a, const auto& b) { return a.first.x < b.first.x; });
+    for (std::size_t a = 0; a < present.size(); ++a) {
+      for (std::size_t b = a + 1; b < present.size(); ++b) {
+        if (best && present[b].first.x - present[a].first.x > std::get<0>(*best) + kSlack_m) break;
+        const auto [i, j] = std::minmax(present[a].second, present[b].second);
+        const Vec2 pi = tracks[i][cursor[i]].position_m;
+        const Vec2 pj = tracks[j][cursor[j]].position_m;
+        const auto candidate = std::tuple{std::hypot(pj.x - pi.x, pj.y - pi.y), i, j, k};
+        if (!best || candidate < *best) best = candidate;
+      }
+    }
+  }
+  if (!best) return std::nullopt;
+  const auto [d, i, j, k] = *best;
+  // Each UAV's position at tick k, found again now that the cursors have moved on.
+  const auto at = [&](std::size_t u) {
+    return std::find_if(tracks[u].begin(), tracks[u].end(),
+                        [&](const AtTick& s) { return s.tick == k; })
+        ->position_m;
+  };
+  const Vec2 pi = at(i), pj = at(j);
+  return SampledApproach{
+      i, j, double(k) * trace.tick_s, d, {(pi.x + pj.x) / 2.0, (pi.y + pj.y) / 2.0}};
+}
 
 std::string trace_to_json(const Scenario& scenario, const Preset& preset, const RunMetrics& metrics,
                           const Trace& trace) {
@@ -136,6 +204,17 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset, const 
     w.raw("[").number(mm(trace.conflicts[i].time_s)).raw(",").integer(trace.conflicts[i].pairs);
     w.raw("]");
   });
+  w.raw(",\"closest_approach\":");
+  if (const auto ca = closest_sampled_approach(trace)) {
+    // Unrounded: the distance and midpoint of two written positions, and the tick's time.
+    w.raw("{\"uav_a\":").value(scenario.uavs[ca->uav_a].id);
+    w.raw(",\"uav_b\":").value(scenario.uavs[ca->uav_b].id);
+    w.raw(",\"time_s\":").number(ca->time_s).raw(",\"distance_m\":").number(ca->distance_m);
+    w.raw(",\"position_m\":[").number(ca->midpoint_m.x);
+    w.raw(",").number(ca->midpoint_m.y).raw("]}");
+  } else {
+    w.raw("null");
+  }
   w.raw(",\"metrics\":").value(metrics_to_json(metrics)).raw("}\n");
   return out;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // The trace file (docs/trace-format.md): the scenario, the parameters, every UAV's flown
 // samples in columns, the plans handed to it, the crashes and the metrics, in one JSON document.
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,7 +14,23 @@
 
 namespace uavca {
 
-inline constexpr int kTraceFormatVersion = 1;
+// Version 2 added `closest_approach`; everything of version 1 is as it was.
+inline constexpr int kTraceFormatVersion = 2;
+
+// The closest approach of two UAVs at the trace's samples: the least distance between two UAVs'
+// positions at the same tick, each position as the trace writes it (to the millimetre), every
+// sample included (the crashed and done ones too). Ties go to the first UAV in scenario order,
+// then the second, then the earliest tick. This is what the report's trajectory figure marks;
+// the least separation between ticks is the metrics' min_separation_m.
+struct SampledApproach {
+  std::size_t uav_a = 0;  // scenario indices, uav_a < uav_b
+  std::size_t uav_b = 0;
+  double time_s = 0.0;  // the tick's time: its index times tick_s
+  double distance_m = 0.0;
+  Vec2 midpoint_m;  // halfway between the two positions
+};
+// Nothing when no two UAVs have a sample at the same tick.
+[[nodiscard]] std::optional<SampledApproach> closest_sampled_approach(const Trace& trace);
 
 [[nodiscard]] std::string trace_to_json(const Scenario& scenario, const Preset& preset,
                                         const RunMetrics& metrics, const Trace& trace);

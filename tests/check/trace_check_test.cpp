@@ -205,6 +205,50 @@ TEST(TraceCheck, CatchesChangedRecordedMetrics) {
   }
 }
 
+TEST(TraceCheck, CatchesAClosestApproachTheSamplesDoNotShow) {
+  const json original = baseline_trace();
+  ASSERT_TRUE(original["closest_approach"].is_object());
+  {
+    // Farther than the samples show: some pair comes closer.
+    json trace = original;
+    trace["closest_approach"]["distance_m"] =
+        trace["closest_approach"]["distance_m"].get<double>() + 0.01;
+    const TraceCheck check = check_trace(trace, "doctored");
+    EXPECT_TRUE(names(check, "closest_approach.distance_m")) << listing(check);
+    EXPECT_TRUE(names(check, "closest_approach (pair and tick)")) << listing(check);
+  }
+  {
+    // The right distance, claimed of a pair that is not that close then.
+    json trace = original;
+    const std::string a = trace["closest_approach"]["uav_a"].get<std::string>();
+    const std::string other = a == "u0" ? "u1" : "u0";
+    trace["closest_approach"][trace["closest_approach"]["uav_b"] == other ? "uav_b" : "uav_a"] =
+        trace["closest_approach"]["uav_b"] == other ? a : other;
+    const TraceCheck check = check_trace(trace, "doctored");
+    EXPECT_TRUE(names(check, "closest_approach (pair and tick)")) << listing(check);
+  }
+  {
+    json trace = original;
+    trace["closest_approach"]["position_m"][0] =
+        trace["closest_approach"]["position_m"][0].get<double>() + 1.0;
+    const TraceCheck check = check_trace(trace, "doctored");
+    ASSERT_EQ(check.disagreements.size(), 1u) << listing(check);
+    EXPECT_EQ(check.disagreements[0].metric, "closest_approach.position_m");
+  }
+  {
+    json trace = original;
+    trace["closest_approach"] = nullptr;
+    EXPECT_TRUE(names(check_trace(trace, "doctored"), "closest_approach")) << "null accepted";
+  }
+  {
+    // A version 1 trace has none, and nothing is asked of it.
+    json trace = original;
+    trace.erase("closest_approach");
+    trace["version"] = 1;
+    EXPECT_TRUE(check_trace(trace, "version 1").agrees());
+  }
+}
+
 // An A* run: UAVs avoid, so there are planner calls, and its waypoints are recorded.
 json astar_trace() {
   const Flown f = fly("thesis", "astar-conservative", 16, 500.0, 5);

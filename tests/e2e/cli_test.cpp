@@ -111,7 +111,7 @@ TEST_F(Cli, TraceWritesTheDocumentedFormat) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto t = nlohmann::json::parse(read_all(out));
   EXPECT_EQ(t["format"], "uavca-trace");
-  EXPECT_EQ(t["version"], 1);
+  EXPECT_EQ(t["version"], 2);
   ASSERT_EQ(t["uavs"].size(), 2u);
   for (const auto& u : t["uavs"]) {
     const auto& s = u["samples"];
@@ -122,6 +122,13 @@ TEST_F(Cli, TraceWritesTheDocumentedFormat) {
   }
   // The trace's metrics are the printed ones.
   EXPECT_EQ(without_timings(t["metrics"]), without_timings(nlohmann::json::parse(r.out)));
+  // The closest approach at the samples: between ticks they can only come closer.
+  const auto& ca = t["closest_approach"];
+  ASSERT_TRUE(ca.is_object()) << ca;
+  EXPECT_EQ(ca["uav_a"], t["uavs"][0]["id"]);
+  EXPECT_EQ(ca["uav_b"], t["uavs"][1]["id"]);
+  EXPECT_GE(ca["distance_m"].get<double>(),
+            t["metrics"]["min_separation_m"].get<double>() - 0.0015);
   EXPECT_EQ(files(), (std::vector<std::string>{"head_on.json", "trace.json"}));  // no leftovers
 }
 
