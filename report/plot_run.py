@@ -13,8 +13,8 @@ import shutil
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import make_report  # noqa: E402  (the figure code lives there)
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from uavca_report.trajectories import fig_trajectories, load_trace  # noqa: E402
 
 
 def main(argv):
@@ -27,14 +27,14 @@ def main(argv):
         print(f"plot-run: {out}: the picture must end in .png or .svg", file=sys.stderr)
         return 2
     try:
-        trace = make_report.load_trace(trace_path)
+        trace = load_trace(trace_path)
     except (OSError, ValueError) as e:
         print(f"plot-run: {trace_path}: {e}", file=sys.stderr)
         return 2
     folder = os.path.dirname(os.path.abspath(out))
     tmp = tempfile.mkdtemp(prefix=".plot-run-", dir=folder)
     try:
-        make_report.fig_trajectories(trace, tmp, os.path.basename(trace_path))
+        fig_trajectories(trace, tmp, os.path.basename(trace_path))
         os.replace(os.path.join(tmp, f"trajectories.{ext}"), out)  # already 0666 & ~umask
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

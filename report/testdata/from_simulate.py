@@ -6,13 +6,13 @@
         [--planners none,astar-conservative,astar-aggressive]
 
 A stand-in for `uavca study` while it is being written, to try report/make_report.py on the
-simulator's own numbers: it writes runs.csv, uavs.csv and study.json in the study's schema and
-traces/ with the trace of the run with the most crashed UAVs. The scenario of (field, UAVs,
+simulator's own numbers: it writes runs.csv, uavs.csv, columns.json and study.json in the study's
+schema and traces/ with the trace of the run with the most crashed UAVs. `uavca study` itself
+picks that run (ResultsStore::worst_run) and is what the report's tests use now. The scenario of (field, UAVs,
 scenario k) is `uavca generate --seed SEED+k`, so it is the same for every planner (the N-UAV
 scenario is the first N UAVs of the larger one). Its scenario seeds are not the study's.
 """
 import argparse
-import csv
 import json
 import os
 import subprocess
@@ -20,7 +20,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from make_fake import RUN_COLS, UAV_COLS, fmt  # noqa: E402
+from make_fake import RUN_COLS, write_tables  # noqa: E402
 
 
 def main():
@@ -59,16 +59,11 @@ def main():
                                             u["waypoints_reached"], u["waypoints_total"], int(u["completed"]),
                                             u["completion_time_s"], u["distance_flown_m"],
                                             u["straight_length_m"], u["deviation_ratio"],
-                                            u["planner_calls"], u["fallbacks"]])
+                                            u["planner_calls"], u["fallbacks"], int(u.get("cooperative", True))])
                         if p != "none" and (worst is None or m["crashed_uavs"] > worst[0]):
                             worst = (m["crashed_uavs"], run_id)
                             os.replace(tr, os.path.join(a.out, "traces", "worst.json"))
-    for name, cols, rows in (("runs.csv", RUN_COLS, runs), ("uavs.csv", UAV_COLS, uavrows)):
-        with open(os.path.join(a.out, name), "w", newline="") as f:
-            w = csv.writer(f, lineterminator="\n")
-            w.writerow(cols)
-            for r in rows:
-                w.writerow([fmt(v) for v in r])
+    write_tables(a.out, runs, uavrows, cooperative=True)
     params = json.loads(subprocess.run([a.uavca, "params", "--json"], capture_output=True, text=True).stdout or "{}")
     if isinstance(params, dict) and isinstance(params.get("params"), list):
         params = params["params"]

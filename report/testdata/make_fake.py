@@ -5,9 +5,12 @@
         [--planners none,astar-conservative,astar-aggressive] [--scenarios 5] [--seed 7]
         [--no-trace] [--compare] [--noncooperative F]
 
-OUTDIR gets runs.csv, uavs.csv and study.json in the schema the C++ study writes, and (unless
---no-trace) traces/run-XXXX.json, a small synthetic trace in docs/trace-format.md's format with
-one crash. The numbers are random but shaped like a study's: more UAVs in a smaller field give
+OUTDIR gets runs.csv, uavs.csv, columns.json and study.json as the C++ study writes them, and
+(unless --no-trace) traces/run-XXXX.json, a small synthetic trace in docs/trace-format.md's
+format with one crash and its closest approach. The columns are those of columns.json beside this
+script, a copy of what `uavca study` writes (the CTest report_real_study fails when the two
+drift apart); the columns the generator draws no value for (the course, the waypoint misses)
+are empty. The numbers are random but shaped like a study's: more UAVs in a smaller field give
 more conflicts and crashes, the baseline `none` flies straight (deviation ratio 1), the
 aggressive planner deviates less but crashes a little more. They mean nothing.
 
@@ -17,11 +20,11 @@ is "compare", and unless --planners or --uavs are given the eight planners of th
 planning time grows fastest with the number of UAVs, and runs without a planner call record 0 ms
 (as the simulator does).
 
---noncooperative F writes uavs.csv with the last column `cooperative` (as studies since
+--noncooperative F writes uavs.csv with the column `cooperative` (as studies since
 non-cooperative UAVs do) and study.json's params with noncooperative_fraction F; UAV i is
 non-cooperative as the generator picks them (floor((i+1) F) != floor(i F): every second one for
 F = 0.5), and a crash hits a non-cooperative UAV more often when the planner avoids. Without the
-option uavs.csv has the old columns only.
+option uavs.csv and columns.json have no `cooperative`, as a study from before it.
 """
 import argparse
 import csv
@@ -32,6 +35,11 @@ import sys
 
 import numpy as np
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+COLUMNS = os.path.join(HERE, "columns.json")      # a copy of what `uavca study` writes
+
+# the columns the generator draws values for, in the order of its rows (a UAV row ends with
+# `cooperative` when it has one); every one must be in columns.json
 RUN_COLS = ["run_id", "field_m", "uavs", "scenario", "scenario_seed", "planner", "crash_rule",
             "crashes", "crashed_uavs", "conflicts", "survival_rate", "deviation_ratio_mean",
             "deviation_ratio_max", "min_separation_m", "missions_completed",
@@ -66,6 +74,37 @@ def fmt(v):
     if isinstance(v, float):
         return repr(round(v, 6))
     return str(v)
+
+
+def write_tables(out, runs, uavs, cooperative):
+    """runs.csv, uavs.csv and columns.json in OUT, from rows in RUN_COLS and UAV_COLS order (a UAV
+    row has `cooperative` last when `cooperative`). The columns and their order are columns.json's;
+    without `cooperative` it is left out of uavs.csv and of columns.json, as in an older study."""
+    with open(COLUMNS, encoding="utf-8") as f:
+        schema = json.load(f)
+    if not cooperative:
+        schema["uavs"] = [c for c in schema["uavs"] if c["name"] != "cooperative"]
+    for table, drawn, rows in (("runs", RUN_COLS, runs),
+                               ("uavs", UAV_COLS + (["cooperative"] if cooperative else []), uavs)):
+        names = [c["name"] for c in schema[table]]
+        unknown = [c for c in drawn if c not in names]
+        if unknown:
+            sys.exit(f"make_fake: {COLUMNS} has no column {', '.join(unknown)} of {table}: "
+                     "the schema changed; copy the one `uavca study` writes and mend the generator")
+        # a column the generator does not draw is left empty, which a key or a bool may not be
+        # (an empty text is the empty string: a seeded run's course)
+        for c in schema[table]:
+            if c["name"] not in drawn and c["type"] != "text" and (c.get("key") or c["type"] == "bool"):
+                sys.exit(f"make_fake: {table}.{c['name']} must have a value, and the generator draws none")
+        with open(os.path.join(out, f"{table}.csv"), "w", newline="") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(names)
+            for r in rows:
+                cell = dict(zip(drawn, r))
+                w.writerow([fmt(cell.get(c)) for c in names])
+    with open(os.path.join(out, "columns.json"), "w", encoding="utf-8") as f:
+        json.dump(schema, f, indent=2)
+        f.write("\n")
 
 
 def main():
@@ -164,16 +203,7 @@ def main():
                         max(ctimes) if ctimes else 40.0, calls_tot, pt50, pt50 * 4,
                         pt50 * 6, calls_tot * 300, fb_tot, int(rng.poisson(1))])
 
-    def write_csv(path, cols, rows):
-        with open(path, "w", newline="") as f:
-            w = csv.writer(f, lineterminator="\n")
-            w.writerow(cols)
-            for r in rows:
-                w.writerow([fmt(v) for v in r])
-
-    write_csv(os.path.join(a.out, "runs.csv"), RUN_COLS, runs)
-    write_csv(os.path.join(a.out, "uavs.csv"),
-              UAV_COLS + (["cooperative"] if a.noncooperative is not None else []), uavrows)
+    write_tables(a.out, runs, uavrows, a.noncooperative is not None)
     study = {"seed": 1, "preset": "compare" if a.compare else "thesis", "planners": planners,
              "uavs": counts,
              "fields": [int(f) if f.is_integer() else f for f in fields],
@@ -188,6 +218,28 @@ def main():
     with open(os.path.join(a.out, "study.json"), "w") as f:
         json.dump(study, f, indent=1)
     print(f"{a.out}: {len(runs)} runs, {len(uavrows)} UAV rows", file=sys.stderr)
+
+
+def closest_approach(uavs, tick):
+    """What uavca writes as a trace's closest_approach (docs/trace-format.md): the least distance
+    between two UAVs at a tick both have a sample of, the first pair then the earliest tick on
+    equal distances; by brute force over this fake trace's few samples."""
+    best = None
+    for i, a in enumerate(uavs):
+        at = {round(t / tick): (x, y) for t, x, y in zip(a["samples"]["t"], a["samples"]["x"], a["samples"]["y"])}
+        for j in range(i + 1, len(uavs)):
+            b = uavs[j]["samples"]
+            for t, x, y in zip(b["t"], b["x"], b["y"]):
+                k = round(t / tick)
+                if k in at:
+                    d = math.hypot(x - at[k][0], y - at[k][1])
+                    if best is None or (d, i, j, k) < best[:4]:
+                        best = (d, i, j, k, ((at[k][0] + x) / 2, (at[k][1] + y) / 2))
+    if best is None:
+        return None
+    d, i, j, k, mid = best
+    return {"uav_a": uavs[i]["id"], "uav_b": uavs[j]["id"], "time_s": k * tick, "distance_m": d,
+            "position_m": list(mid)}
 
 
 def write_trace(out, rng, field):
@@ -232,9 +284,9 @@ def write_trace(out, rng, field):
         s["phase"][-1] = "crashed"
     events.append({"time_s": a["t"][hit], "uav_a": "u2", "uav_b": "u4", "distance_m": float(d[hit]),
                    "position_m": [(a["x"][hit] + b["x"][hit]) / 2, (a["y"][hit] + b["y"][hit]) / 2]})
-    trace = {"format": "uavca-trace", "version": 1, "planner": "astar-conservative",
+    trace = {"format": "uavca-trace", "version": 2, "planner": "astar-conservative",
              "preset": "thesis", "tick_s": tick, "field": {"size_m": field, "cell_m": 5},
-             "params": {}, "uavs": uavs, "plans": [],
+             "params": {}, "uavs": uavs, "plans": [], "closest_approach": closest_approach(uavs, tick),
              "metrics": {"crash_events": events, "crashes": 1, "crashed_uavs": 2,
                          "min_separation_m": float(d[hit]), "uavs_total": len(uavs)}}
     os.makedirs(os.path.join(out, "traces"), exist_ok=True)

@@ -143,12 +143,7 @@ def write_hand_study(d, coop_column=True, all_cooperative=False):
                          (4 - len(cr)) / 4, sum(devs) / len(devs), max(devs), 2.0 if cr else 40.0,
                          4 - len(cr), 41.0, 45.0, 0 if p == "none" else 48, 0.0 if p == "none" else 0.5,
                          0.0 if p == "none" else 2.0, 0.0 if p == "none" else 3.0, 0, 0, 0])
-    for name, cols, rows in (("runs.csv", make_fake.RUN_COLS, runs),
-                             ("uavs.csv", make_fake.UAV_COLS + (["cooperative"] if coop_column else []), uavs)):
-        with open(os.path.join(d, name), "w", newline="") as f:
-            w = csv.writer(f, lineterminator="\n")
-            w.writerow(cols)
-            w.writerows(rows)
+    make_fake.write_tables(d, runs, uavs, coop_column)
     params = {"conflict_distance_m": "30", "tick_s": "0.1"}
     if coop_column and not all_cooperative:
         params["noncooperative_fraction"] = "0.5"
@@ -328,6 +323,7 @@ def check_ablations(tmp):
         json.dump({"name": "broken", "hypothesis": "h", "sets": ["hold_s=0"]}, f)
     with open(os.path.join(root, "broken", "runs.csv"), "w") as f:
         f.write("run_id,planner\n1,none\n")
+    shutil.copy(os.path.join(main, "columns.json"), os.path.join(root, "broken"))
     os.makedirs(os.path.join(root, "badjson"))
     with open(os.path.join(root, "badjson", "variant.json"), "w") as f:
         f.write("{")
@@ -408,11 +404,20 @@ def main():
         with open(os.path.join(bad, "runs.csv"), "w") as f:
             f.write("run_id,planner\n1,none\n")
         shutil.copy(os.path.join(a, "uavs.csv"), bad)
+        shutil.copy(os.path.join(a, "columns.json"), bad)
         r = run(bad)
-        if r.returncode != 2 or "runs.csv" not in r.stderr:
+        if r.returncode != 2 or "runs.csv: header lacks column(s) field_m" not in r.stderr:
             fail(f"malformed runs.csv: exit {r.returncode}, stderr {r.stderr!r}")
         if os.path.exists(os.path.join(bad, "report.md")):
             fail("a report was written for bad input")
+        # a study folder without its schema (older than columns.json) is refused, naming the file
+        os.unlink(os.path.join(bad, "columns.json"))
+        shutil.copy(os.path.join(a, "runs.csv"), bad)
+        r = run(bad)
+        if r.returncode != 2 or "columns.json: no such file" not in r.stderr:
+            fail(f"no columns.json: exit {r.returncode}, stderr {r.stderr!r}")
+        if os.path.exists(os.path.join(bad, "report.md")):
+            fail("a report was written without columns.json")
         r = run(os.path.join(tmp, "missing"))
         if r.returncode != 2:
             fail(f"missing directory: exit {r.returncode}")
