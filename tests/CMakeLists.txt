@@ -94,6 +94,20 @@ math(EXPR report_selftest_timeout "300 * ${uavca_slowdown}")
 # COST: the longest tests start first, so that on a clean build folder (no timings yet) none
 # of them is left running alone at the end.
 set_tests_properties(report_selftest PROPERTIES TIMEOUT ${report_selftest_timeout} COST 60)
+# The report package's pieces one by one (report/tests, plain unittest): reading by columns.json's
+# types, the statistics, the thesis statements' rules, the trace's closest approach, the command line.
+add_test(NAME report_unit
+         COMMAND /usr/bin/python3 -m unittest discover -s ${PROJECT_SOURCE_DIR}/report/tests
+                 -t ${PROJECT_SOURCE_DIR}/report)
+math(EXPR report_unit_timeout "120 * ${uavca_slowdown}")
+set_tests_properties(report_unit PROPERTIES TIMEOUT ${report_unit_timeout})
+# The report on a small real study by the built binary, and report/testdata/columns.json (what the
+# fake studies are written from) against the columns.json that study writes: a schema change
+# fails here until the fixture follows it.
+add_test(NAME report_real_study
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/report/testdata/real_study.py $<TARGET_FILE:uavca>)
+math(EXPR report_real_study_timeout "120 * ${uavca_slowdown}")
+set_tests_properties(report_real_study PROPERTIES TIMEOUT ${report_real_study_timeout})
 
 # The replay viewer in a real browser (headless Chromium through playwright-core); the
 # screenshots stay in the build folder as artifacts.

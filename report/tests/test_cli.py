@@ -1,0 +1,62 @@
+"""The command line through report/make_report.py, from another folder: exit statuses, --quiet, and
+the files a report writes."""
+import json
+import os
+import subprocess
+import sys
+
+from .support import FolderTest, run_row, uav_rows, write_study
+
+SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "make_report.py")
+
+
+def report(*args):
+    # the package must be found from the script's folder, whatever the current folder is
+    return subprocess.run([sys.executable, SCRIPT, *args], capture_output=True, text=True, cwd="/")
+
+
+class CommandLine(FolderTest):
+    def test_a_missing_folder_or_schema_exits_2_and_writes_nothing(self):
+        r = report(os.path.join(self.tmp, "nothing"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("no such directory", r.stderr)
+        write_study(self.tmp, [run_row("r1", "none", 0)], uav_rows("r1"))
+        os.unlink(os.path.join(self.tmp, "columns.json"))
+        r = report(self.tmp)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("columns.json: no such file", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.tmp, "report.md")))
+
+    def test_a_small_study_quietly(self):
+        write_study(self.tmp, [run_row("r1", "none", 0), run_row("r2", "none", 1, conflicts=4)],
+                    uav_rows("r1") + uav_rows("r2"), {"planners": ["none"], "scenarios": 2})
+        r = report(self.tmp, "--quiet")
+        self.assertEqual((r.returncode, r.stdout, r.stderr), (0, "", ""))
+        with open(os.path.join(self.tmp, "report.md"), encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("## Configuration", text)
+        self.assertIn("Fig. 4.10 (trajectories of one run) is not drawn: no trace JSON in `traces/`.", text)
+        self.assertTrue(os.path.isfile(os.path.join(self.tmp, "index.html")))
+        self.assertTrue(os.path.isfile(os.path.join(self.tmp, "figures", "survival_rate.svg")))
+        r = report(self.tmp)
+        self.assertEqual(r.returncode, 0)
+        self.assertIn("make_report: 7 figures (PNG and SVG)", r.stderr)
+
+    def test_a_trace_from_before_the_closest_approach(self):
+        write_study(self.tmp, [run_row("r1", "none", 0)], uav_rows("r1"),
+                    {"planners": ["none"], "trajectory_trace": "traces/r1.json"})
+        os.makedirs(os.path.join(self.tmp, "traces"))
+        uav = lambda i: {"id": f"u{i}", "start": [0, 10 * i], "waypoints": [[20, 10 * i]],  # noqa: E731
+                         "samples": {"t": [0, 0.1], "x": [0, 0.5], "y": [10 * i, 10 * i],
+                                     "phase": ["cruise", "done"]}}
+        with open(os.path.join(self.tmp, "traces", "r1.json"), "w") as f:
+            json.dump({"format": "uavca-trace", "version": 1, "planner": "none", "tick_s": 0.1,
+                       "field": {"size_m": 500}, "uavs": [uav(0), uav(1)], "metrics": {}}, f)
+        r = report(self.tmp, "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.tmp, "report.md"), encoding="utf-8") as f:
+            text = f.read()
+        self.assertIn("Note on Fig. 4.10: `traces/r1.json` is a trace of version 1, which does not say its "
+                      "closest approach, so the figure does not mark it.", text)
+        self.assertIn("(none, 2 UAVs): paths, starts, waypoints, 0 crash(es) (X)](figures/trajectories.png)", text)
+        self.assertTrue(os.path.isfile(os.path.join(self.tmp, "figures", "trajectories.png")))
