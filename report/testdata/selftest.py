@@ -5,8 +5,8 @@
 
 Builds a fake study (2 fields x 2 UAV counts x 3 planners x 5 scenarios, with a trace), runs the
 report twice and checks: exit status 0, every expected figure is a real PNG and SVG, report.md
-links them and has its sections, the two outputs are byte-identical, and bad input exits 2
-without writing a report. Then the same for a fake comparison study (`--preset compare`: 8
+links them and has its sections, the two outputs are byte-identical, and bad input (a malformed
+runs.csv, a folder without columns.json) exits 2 without writing a report. Then the same for a fake comparison study (`--preset compare`: 8
 planners x 5 UAV counts x 2 fields x 3 scenarios), whose report must also have the comparison's
 sections and figures, and whose index.html must show them. Both have the old uavs.csv without the
 column `cooperative`: their reports must say that all UAVs cooperated and have no section
