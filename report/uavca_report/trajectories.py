@@ -137,4 +137,4 @@ def fig_trajectories(trace, figdir, source_name):
               ncol=1 if n <= 20 else 2, title="UAV", title_fontsize=8)
     fig.tight_layout()
     save_figure(fig, figdir, "trajectories")
-    return "trajectories", ca
+    return "trajectories"
