@@ -67,6 +67,7 @@ uavca_test(uavca_sim_test
           sim/parallel_planning_test.cpp sim/autopilot_test.cpp sim/flown_plan_test.cpp
           sim/straight_intruders_test.cpp sim/rules_of_the_air_test.cpp sim/testbed_geometry_test.cpp
           sim/avoidance_controller_test.cpp sim/world_test.cpp sim/metric_columns_test.cpp
+          sim/command_path_test.cpp
   DEPS uavca::sim uavca::planners uavca::study uavca::io)
 target_compile_definitions(uavca_sim_test PRIVATE UAVCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The random-encounter properties fly fewer draws where everything runs slower.

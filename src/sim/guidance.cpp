@@ -1,6 +1,7 @@
 #include "sim/guidance.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/angle.hpp"
@@ -52,6 +53,54 @@ double PathPursuit::command(const Pose& pose, double lookahead_m) {
     point = to;
   }
   return heading_to(pose, path_.back());
+}
+
+namespace {
+
+// Chords of an arc a decision step.
+constexpr int kArcChordsPerStep = 2;
+// Below this half-angle (rad) sin(x)/x is its series, 1 - x^2/6, to rounding.
+constexpr double kSincSeries = 1e-4;
+
+}  // namespace
+
+std::vector<Vec2> command_path(const VelocityCommand& command, const Pose& own, double speed_mps,
+                               double step_s, Vec2 goal_m) {
+  std::vector<Vec2> path;
+  switch (command.kind) {
+    case VelocityCommand::Kind::kToGoal:
+      break;
+    case VelocityCommand::Kind::kHeading: {
+      const Vec2 step_m = heading_unit(command.heading_rad) * (speed_mps * step_s);
+      const auto steps = std::lround(command.hold_s / step_s);
+      for (long i = 1; i <= steps; ++i) path.push_back(own.position + step_m * double(i));
+      break;
+    }
+    case VelocityCommand::Kind::kTurn: {
+      const double rate = command.turn_rate_rad_s;
+      if (rate == 0.0) {
+        // Straight on: a step's travel along the heading, times the steps held.
+        path.push_back(own.position + heading_unit(own.heading_rad) * (speed_mps * step_s) *
+                                          (command.hold_s / step_s));
+        break;
+      }
+      // The chord from the start to time t of a turn at a constant rate points half the turn
+      // round and is 2 sin(rate t / 2) / rate long: speed t sinc(rate t / 2).
+      const double duration_s = command.hold_s;
+      const int n = std::max(1, int(std::ceil(duration_s / step_s * kArcChordsPerStep - 1e-9)));
+      for (int i = 1; i <= n; ++i) {
+        const double t = duration_s * i / n;
+        const double half = 0.5 * rate * t;
+        const double sinc =
+            std::abs(half) < kSincSeries ? 1.0 - half * half / 6.0 : std::sin(half) / half;
+        path.push_back(own.position +
+                       heading_unit(own.heading_rad + half) * (speed_mps * t * sinc));
+      }
+      break;
+    }
+  }
+  path.push_back(goal_m);
+  return path;
 }
 
 double guard_field(const Field& field, const Pose& pose, double commanded_rad,

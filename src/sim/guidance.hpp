@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "plan/velocity_policy.hpp"
 #include "world/field.hpp"
 #include "world/kinematics.hpp"
 
@@ -32,6 +33,16 @@ class PathPursuit {
   std::vector<Vec2> path_;
   std::size_t progress_ = 0;
 };
+
+// The path that flies a velocity policy's command (plan/velocity_policy.hpp) from `own` at
+// `speed_mps`, for PathPursuit (after the UAV's position), ending at the goal:
+// - kToGoal: the goal alone;
+// - kHeading: a point at every decision step of the hold along the heading, then the goal (the
+//   pursuit turns the UAV onto the line within its turn rate);
+// - kTurn: the arc the kinematics fly at that rate from the UAV's pose, two chords a decision
+//   step (a straight one, at rate 0, is one chord), then the goal.
+[[nodiscard]] std::vector<Vec2> command_path(const VelocityCommand& command, const Pose& own,
+                                             double speed_mps, double step_s, Vec2 goal_m);
 
 // Keeps the UAV in the field. Within one turn radius (plus a few metres) of the edge a UAV
 // heading out, or asked to, flies along the edge instead (a UAV heading straight at the edge
