@@ -3,6 +3,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "commands.hpp"
 #include "planners/registry.hpp"
@@ -34,19 +35,24 @@ int run_planners(bool json) {
   if (json) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& e : planner_registry()) {
-      list.push_back({{"name", e.name},
-                      {"summary", e.summary},
-                      {"source", e.source},
-                      {"family", std::string(to_string(e.family))},
-                      {"plans_independently", e.plans_independently},
-                      {"colour", e.colour},
-                      {"params", params_json(e.params)}});
+      list.push_back(
+          {{"name", e.name},
+           {"summary", e.summary},
+           {"source", e.source},
+           {"family", std::string(to_string(e.family))},
+           // What its results' policy_work counts; null for a path planner.
+           {"work_unit", e.work_unit.empty() ? nlohmann::json() : nlohmann::json(e.work_unit)},
+           {"plans_independently", e.plans_independently},
+           {"colour", e.colour},
+           {"params", params_json(e.params)}});
     }
     std::cout << list.dump(2) << "\n";
     return 0;
   }
   for (const auto& e : planner_registry()) {
-    std::printf("%s (%s%s)\n  %s [%s]\n", e.name.c_str(), std::string(to_string(e.family)).c_str(),
+    const std::string counting = e.work_unit.empty() ? "" : ", counting " + e.work_unit;
+    std::printf("%s (%s%s%s)\n  %s [%s]\n", e.name.c_str(),
+                std::string(to_string(e.family)).c_str(), counting.c_str(),
                 e.plans_independently ? ", plans independently" : "", e.summary.c_str(),
                 e.source.c_str());
     if (e.params.empty()) {

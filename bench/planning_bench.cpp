@@ -64,9 +64,9 @@ void run_replans(benchmark::State& state, const char* planner,
                  const std::vector<Encounter>& encounters,
                  const std::vector<ParamOverride>& overrides = {}) {
   const auto factory = find_planner(planner)->configure(overrides);
-  auto p = factory();
+  const Planner p = factory();
   std::size_t i = 0;
-  std::int64_t nodes = 0, fallbacks = 0;
+  std::int64_t work = 0, fallbacks = 0;
   std::vector<double> call_us;
   for (auto _ : state) {
     const Encounter& e = encounters[i++ % encounters.size()];
@@ -80,15 +80,24 @@ void run_replans(benchmark::State& state, const char* planner,
     r.traffic_density_per_km2 =
         double(e.intruders.size() + 1) / (e.field.size_m * e.field.size_m / 1e6);
     const auto started = std::chrono::steady_clock::now();
-    const PlanResult result = p->plan(r);
+    if (PathPlanner* path_planner = p.path_planner()) {
+      const PlanResult result = path_planner->plan(r);
+      work += std::int64_t(result.nodes_expanded);
+      fallbacks += is_fallback(result.status) ? 1 : 0;
+      benchmark::DoNotOptimize(result);
+    } else {
+      const PolicyResult result = p.velocity_policy()->command(
+          {r.step_s, r.own, r.own_velocity_mps, r.spec, r.goal_m, r.intruders, r.intruder_intents});
+      work += std::int64_t(result.work);
+      benchmark::DoNotOptimize(result);
+    }
     call_us.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started)
             .count());
-    nodes += std::int64_t(result.nodes_expanded);
-    fallbacks += is_fallback(result.status) ? 1 : 0;
-    benchmark::DoNotOptimize(result);
   }
-  state.counters["nodes/plan"] = benchmark::Counter(double(nodes) / double(state.iterations()));
+  // A search's nodes expanded, or a velocity policy's own work (in its work unit).
+  state.counters[p.velocity_policy() ? "work/decision" : "nodes/plan"] =
+      benchmark::Counter(double(work) / double(state.iterations()));
   state.counters["fallback_rate"] =
       benchmark::Counter(double(fallbacks) / double(state.iterations()));
   // The distribution of single calls: the real-time question is the slow re-plan, not the mean.

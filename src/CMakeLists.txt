@@ -11,7 +11,7 @@ uavca_module(core SOURCES core/rng.cpp core/angle.cpp core/params.cpp core/atomi
 uavca_module(world SOURCES world/field.cpp world/kinematics.cpp world/mission.cpp world/turning_points.cpp world/generator.cpp
              DEPS uavca::core)
 uavca_module(detect SOURCES detect/cpa.cpp detect/conflict_detector.cpp detect/spatial_grid.cpp DEPS uavca::world)
-uavca_module(plan SOURCES plan/planner.cpp plan/intent.cpp plan/heading_path.cpp DEPS uavca::detect)
+uavca_module(plan SOURCES plan/planner.cpp plan/intent.cpp DEPS uavca::detect)
 # A planner is one folder of src/planners/ with a CMakeLists.txt that calls uavca_add_planner:
 # its module (uavca::planner_<name>, on top of uavca::plan), and its tests (paths under tests/,
 # built into uavca_<name>_test by tests/CMakeLists.txt, linked with the module, uavca::sim and

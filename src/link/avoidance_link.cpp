@@ -69,7 +69,7 @@ LocalMission localise(const std::vector<MissionItemInt>& items, const GeoFrame& 
 
 struct AvoidanceLink::Vehicle {
   Vehicle(Sender& sender, std::uint8_t system, std::uint8_t component, Transmit transmit,
-          TransferTiming timing, std::unique_ptr<PathPlanner> p)
+          TransferTiming timing, Planner p)
       : system_id(system),
         component_id(component),
         client(sender, system, component, std::move(transmit), timing),
@@ -78,7 +78,7 @@ struct AvoidanceLink::Vehicle {
   std::uint8_t system_id;
   std::uint8_t component_id;
   MissionClient client;
-  std::unique_ptr<PathPlanner> planner;
+  Planner planner;
   AvoidanceState avoidance;
   std::optional<GlobalPositionInt> position;
   double position_s = -std::numeric_limits<double>::infinity();
@@ -241,7 +241,8 @@ class AvoidanceLink::Pilots final : public PilotDriver {
   }
 
   // The vehicle's claim changes only when it accepts the upload, after this step.
-  bool apply(const Pilot& pilot, PlanResult& result, double) override {
+  bool apply(const Pilot& pilot, Decision& decision, double) override {
+    const PlanResult& result = decision.plan;
     Vehicle& v = *owner_[pilot.track];
     ++link_.counters_.plans;
     if (result.status == PlanStatus::kKeepRoute) {
@@ -307,7 +308,7 @@ void AvoidanceLink::decide(double now_s) {
       if (mission.waypoint_m[i]) later[a].push_back(*mission.waypoint_m[i]);
     }
     pilots.push_back({a,
-                      v.planner.get(),
+                      &v.planner,
                       &v.avoidance,
                       {picture.tracks[a].position_m, heading[a]},
                       spec,

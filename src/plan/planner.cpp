@@ -18,4 +18,8 @@ std::string_view to_string(PlanStatus status) {
   return "unknown";
 }
 
+std::string_view to_string(PlannerFamily family) {
+  return family == PlannerFamily::kVelocityPolicy ? "velocity policy" : "path planner";
+}
+
 }  // namespace uavca

@@ -1,19 +1,24 @@
 #pragma once
-// The narrow front every path planner sits behind. A path planner is asked, at a decision step
-// while its UAV is avoiding, for a timed path toward the UAV's next waypoint; the simulator
-// flies whatever comes back through the UAV's own guidance and kinematics, so no planner can
-// make a UAV do what it cannot fly. An expected failure is a status, never an exception.
+// The narrow front every path planner sits behind, and the one planner handle of both plug-in
+// families (a path planner, or a velocity policy: plan/velocity_policy.hpp) that the registry
+// makes and the simulator holds. A path planner is asked, at a decision step while its UAV is
+// avoiding, for a timed path toward the UAV's next waypoint; the simulator flies whatever comes
+// back through the UAV's own guidance and kinematics, so no planner can make a UAV do what it
+// cannot fly. An expected failure is a status, never an exception.
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <span>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "detect/cpa.hpp"
 #include "plan/cells_by_step.hpp"
 #include "plan/intent.hpp"
+#include "plan/velocity_policy.hpp"
 #include "world/field.hpp"
 #include "world/kinematics.hpp"
 #include "world/uav.hpp"
@@ -93,7 +98,37 @@ class PathPlanner {
   [[nodiscard]] virtual bool plans_independently() const { return false; }
 };
 
+// What a planner hands back at a decision step: a path to fly (a search, an optimisation), or,
+// every step while it avoids, what to fly for the step (a velocity policy).
+enum class PlannerFamily { kPathPlanner, kVelocityPolicy };
+[[nodiscard]] std::string_view to_string(PlannerFamily family);
+
+// One UAV's planner, of either family: one of path_planner() and velocity_policy(), the other
+// null. Made from the instance (implicitly, so that a factory returns its own planner's type).
+class Planner {
+ public:
+  template <std::derived_from<PathPlanner> P>
+  Planner(std::unique_ptr<P> planner) : path_(std::move(planner)) {}
+  template <std::derived_from<VelocityPolicy> P>
+  Planner(std::unique_ptr<P> policy) : policy_(std::move(policy)) {}
+
+  [[nodiscard]] PlannerFamily family() const {
+    return policy_ ? PlannerFamily::kVelocityPolicy : PlannerFamily::kPathPlanner;
+  }
+  [[nodiscard]] PathPlanner* path_planner() const { return path_.get(); }
+  [[nodiscard]] VelocityPolicy* velocity_policy() const { return policy_.get(); }
+  // A velocity policy reads no claimed path.
+  [[nodiscard]] bool reads_claimed_paths() const { return path_ && path_->reads_claimed_paths(); }
+  [[nodiscard]] bool plans_independently() const {
+    return path_ ? path_->plans_independently() : policy_ && policy_->plans_independently();
+  }
+
+ private:
+  std::unique_ptr<PathPlanner> path_;
+  std::unique_ptr<VelocityPolicy> policy_;
+};
+
 // Makes one planner instance per UAV, all with the same checked parameters.
-using PlannerFactory = std::function<std::unique_ptr<PathPlanner>()>;
+using PlannerFactory = std::function<Planner()>;
 
 }  // namespace uavca

@@ -18,10 +18,6 @@
 
 namespace uavca {
 
-std::string_view to_string(PlannerFamily family) {
-  return family == PlannerFamily::kVelocityPolicy ? "velocity policy" : "path planner";
-}
-
 namespace {
 
 // What the registry says of an entry besides its parameters.
@@ -31,8 +27,13 @@ PlannerEntry with(PlannerEntry e, PlannerFamily family, bool independent, std::s
   e.colour = std::move(colour);
   return e;
 }
+// A velocity policy, and what its policy_work counts.
+PlannerEntry velocity_policy(PlannerEntry e, std::string work_unit, bool independent,
+                             std::string colour) {
+  e.work_unit = std::move(work_unit);
+  return with(std::move(e), PlannerFamily::kVelocityPolicy, independent, std::move(colour));
+}
 constexpr auto kPath = PlannerFamily::kPathPlanner;
-constexpr auto kVelocity = PlannerFamily::kVelocityPolicy;
 
 PlannerEntry astar_entry(HeuristicKind kind) {
   const bool conservative = kind == HeuristicKind::kConservative;
@@ -59,7 +60,7 @@ PlannerEntry astar_entry(HeuristicKind kind) {
 // A planner whose parameters are one table: the overrides are checked by the table, and one
 // planner is made up front so that a planner that checks combinations of values (its
 // constructor throws InputError) fails before any run starts.
-template <class Planner, class Params>
+template <class Instance, class Params>
 PlannerEntry table_entry(std::string name, std::string summary, std::string source) {
   const auto& table = Params::table();
   PlannerEntry e;
@@ -72,8 +73,8 @@ PlannerEntry table_entry(std::string name, std::string summary, std::string sour
                     const PlannerContext&) -> PlannerFactory {
     Params params;
     for (const auto& o : overrides) table.set(params, o.key, o.value);
-    (void)Planner(params);
-    return [params] { return std::make_unique<Planner>(params); };
+    (void)Instance(params);
+    return [params] { return std::make_unique<Instance>(params); };
   };
   return e;
 }
@@ -174,18 +175,20 @@ const std::vector<PlannerEntry>& planner_registry() {
                "Richards and How, ACC 2002, doi:10.1109/ACC.2002.1023918; Schouwenaars et al., "
                "ECC 2001; thesis 2.3.1"),
            kPath, false, "#9467bd"),
-      with(table_entry<ApfPlanner, ApfParams>(
-               "apf",
-               "artificial potential fields: unit attraction to the next waypoint, FIRAS "
-               "repulsion at the closest approach within 8 s, right-of-way tie-break",
-               "Khatib, IJRR 5(1) 1986, doi:10.1177/027836498600500106; thesis 2.4"),
-           kVelocity, false, "#ff7f0e"),
-      with(table_entry<ForceFieldPlanner, ForceFieldParams>(
-               "force-field",
-               "force field method: elliptical fields along each UAV's velocity reaching further "
-               "ahead, the own field growing near its waypoint",
-               "thesis 2.4.2 (Liu, Wang and Dissanayake)"),
-           kVelocity, false, "#8c564b"),
+      velocity_policy(
+          table_entry<ApfPlanner, ApfParams>(
+              "apf",
+              "artificial potential fields: unit attraction to the next waypoint, FIRAS "
+              "repulsion at the closest approach within 8 s, right-of-way tie-break",
+              "Khatib, IJRR 5(1) 1986, doi:10.1177/027836498600500106; thesis 2.4"),
+          "force terms", false, "#ff7f0e"),
+      velocity_policy(
+          table_entry<ForceFieldPlanner, ForceFieldParams>(
+              "force-field",
+              "force field method: elliptical fields along each UAV's velocity reaching further "
+              "ahead, the own field growing near its waypoint",
+              "thesis 2.4.2 (Liu, Wang and Dissanayake)"),
+          "force terms", false, "#8c564b"),
       with(table_entry<DsasPlanner, DsasParams>(
                "dsas",
                "dynamic sparse A*: space-time search over flyable legs (minimum length, maximum "
@@ -193,21 +196,23 @@ const std::vector<PlannerEntry>& planner_registry() {
                "prediction; re-planned every decision step",
                "Szczerba et al., IEEE TAES 36(3) 2000, doi:10.1109/7.869509; thesis 2.5, 4.6"),
            kPath, true, "#e377c2"),
-      with(table_entry<OrcaPlanner, OrcaParams>(
-               "orca",
-               "optimal reciprocal collision avoidance: ORCA half-planes of the nearest "
-               "intruders, exact 2-D LP with the 3-D fallback, the velocity then projected onto "
-               "what a fixed-wing UAV flies (constant speed, heading within one step's turn)",
-               "van den Berg, Guy, Lin and Manocha, ISRR 2009 (2011), "
-               "doi:10.1007/978-3-642-19457-3_1"),
-           kVelocity, true, "#17becf"),
-      with(table_entry<PcaPlanner, PcaParams>(
-               "pca",
-               "geometric resolution at the point of closest approach: grow the miss vector past "
-               "the separation (half each for a cooperative pair), then turn back to the route",
-               "Krozel and Peters 1997; Park 2008; thesis 2.1.2"),
-           kVelocity, false, "#bcbd22"),
-      with(mdp_entry(), kVelocity, false, "#393b79"),
+      velocity_policy(
+          table_entry<OrcaPlanner, OrcaParams>(
+              "orca",
+              "optimal reciprocal collision avoidance: ORCA half-planes of the nearest "
+              "intruders, exact 2-D LP with the 3-D fallback, the velocity then projected onto "
+              "what a fixed-wing UAV flies (constant speed, heading within one step's turn)",
+              "van den Berg, Guy, Lin and Manocha, ISRR 2009 (2011), "
+              "doi:10.1007/978-3-642-19457-3_1"),
+          "half-planes", true, "#17becf"),
+      velocity_policy(
+          table_entry<PcaPlanner, PcaParams>(
+              "pca",
+              "geometric resolution at the point of closest approach: grow the miss vector past "
+              "the separation (half each for a cooperative pair), then turn back to the route",
+              "Krozel and Peters 1997; Park 2008; thesis 2.1.2"),
+          "closest approaches", false, "#bcbd22"),
+      velocity_policy(mdp_entry(), "value backups", false, "#393b79"),
       with(table_entry<SippPlanner, SippParams>(
                "sipp",
                "safe interval path planning on a flyable lattice (16 headings, straight or turn "

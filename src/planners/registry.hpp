@@ -16,12 +16,6 @@
 
 namespace uavca {
 
-// What a planner hands back at a decision step: a path to fly (a search, an optimisation) or,
-// every step while it avoids, the velocity to fly now (a velocity policy, whose three-point
-// "path" is that velocity held for a step).
-enum class PlannerFamily { kPathPlanner, kVelocityPolicy };
-[[nodiscard]] std::string_view to_string(PlannerFamily family);
-
 // What a planner may need of the machine, handed in by the command line (app/), so that no
 // library code reads the environment: where a planner may cache what it solves offline (the mdp
 // planner's policy; none: solved in memory for each configuration).
@@ -33,9 +27,13 @@ struct PlannerEntry {
   std::string name;
   std::string summary;
   std::string source;  // the paper or thesis section it implements
+  // Which front its instances sit behind: what its factory makes (plan/planner.hpp's Planner).
   PlannerFamily family = PlannerFamily::kPathPlanner;
-  // PathPlanner::plans_independently of its instances, said here so that a listing need not make
-  // one (the registry test checks that they agree).
+  // A velocity policy's VelocityPolicy::work_unit (what the results' policy_work counts); empty
+  // for a path planner, whose work is the search nodes it expands.
+  std::string work_unit;
+  // plans_independently of its instances, said here so that a listing need not make one (the
+  // registry test checks that family, work unit and this agree with what its factory makes).
   bool plans_independently = false;
   std::string colour;  // "#rrggbb": the report's colour for it, the same in every figure
   std::vector<ParamInfo> params;

@@ -10,6 +10,8 @@
 #include <thread>
 #include <utility>
 
+#include "sim/guidance.hpp"
+
 namespace uavca {
 namespace {
 
@@ -21,7 +23,7 @@ struct Replan {
   std::vector<Intent> intruder_intents;
   std::vector<std::uint64_t> intruder_ids;
   PlanRequest request;
-  std::optional<PlanResult> result;
+  std::optional<Decision> result;
   double elapsed_ms = 0.0;
   // Points the request at this re-plan's own intruders (after it has stopped moving).
   void bind() {
@@ -31,10 +33,27 @@ struct Replan {
   }
   void ask() {
     const auto started = std::chrono::steady_clock::now();
-    result = pilot->planner->plan(request);
+    if (PathPlanner* planner = pilot->planner->path_planner()) {
+      result = Decision{planner->plan(request), std::nullopt};
+    } else {
+      result = command(*pilot->planner->velocity_policy());
+    }
     elapsed_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
             .count();
+  }
+  // A velocity policy asked from the request's own state, intruders and goal, and its command
+  // turned into the path that flies it.
+  [[nodiscard]] Decision command(VelocityPolicy& policy) const {
+    const PolicyResult answer =
+        policy.command({request.step_s, request.own, request.own_velocity_mps, request.spec,
+                        request.goal_m, request.intruders, request.intruder_intents});
+    Decision d;
+    d.plan.status = PlanStatus::kPlanned;
+    d.plan.path_m = command_path(answer.command, request.own, request.spec.speed_mps,
+                                 request.step_s, request.goal_m);
+    d.policy_work = answer.work;
+    return d;
   }
 };
 

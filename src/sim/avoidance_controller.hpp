@@ -2,13 +2,16 @@
 // The decide phase of a decision step, the one copy of it: from the step's picture of the
 // airspace, which UAVs avoid (the 35 s hold of thesis 3.3), which of them re-plan now (the
 // re-plan cadence), what each planner is asked (its own state, its intruders, their shared
-// intent) and in what order the answers are applied. The simulator's World, the live link and
-// anything else that drives UAVs step by step hand it their picture and pilots, and do with the
-// answers what their UAVs can: the World hands a path to the autopilot, the link uploads it as
-// a mission.
+// intent) and in what order the answers are applied. A planner is of either family: a path
+// planner is asked for a path, a velocity policy for a command, which the controller turns into
+// the path that flies it (sim/guidance.hpp, command_path); the driver is handed a path either
+// way. The simulator's World, the live link and anything else that drives UAVs step by step hand
+// it their picture and pilots, and do with the answers what their UAVs can: the World hands a
+// path to the autopilot, the link uploads it as a mission.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -48,12 +51,22 @@ struct AvoidanceState {
 // waypoint still to make.
 struct Pilot {
   std::size_t track = 0;  // its own track in the picture
-  PathPlanner* planner = nullptr;
+  Planner* planner = nullptr;
   AvoidanceState* state = nullptr;
   Pose pose;
   UavSpec spec;
   Vec2 goal_m;
   std::span<const Vec2> later_waypoints;
+};
+
+// A planner's answer at a decision step, as the controller hands it to the driver.
+struct Decision {
+  // What to fly: a path planner's result as it came; for a velocity policy, kPlanned with the
+  // path that flies its command (command_path) and no nodes expanded.
+  PlanResult plan;
+  // A velocity policy's work (PolicyResult::work, in its work_unit()); none for a path
+  // planner, whose work is plan.nodes_expanded.
+  std::optional<std::size_t> policy_work;
 };
 
 // What the driver does with the controller's decisions about its pilots.
@@ -69,7 +82,7 @@ class PilotDriver {
   [[nodiscard]] virtual bool may_plan(const Pilot&) { return true; }
   // The planner's answer, `elapsed_ms` after it was asked. Returns whether the pilot's claimed
   // path changed with it (a UAV planning later in the step then sees the new claim).
-  virtual bool apply(const Pilot& pilot, PlanResult& result, double elapsed_ms) = 0;
+  virtual bool apply(const Pilot& pilot, Decision& decision, double elapsed_ms) = 0;
 };
 
 struct ControllerSettings {

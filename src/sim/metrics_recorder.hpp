@@ -16,9 +16,11 @@ class MetricsRecorder {
  public:
   MetricsRecorder(std::string planner, CrashRule rule, std::size_t uavs, bool trace, double tick_s);
 
-  // A planner's answer for UAV `uav` at `now_s`, `elapsed_ms` after it was asked.
+  // A planner's answer for UAV `uav` at `now_s`, `elapsed_ms` after it was asked, and, for a
+  // velocity policy, its work (a path planner's is result.nodes_expanded), counted among the
+  // nodes expanded as it was before the policies had a front of their own.
   void plan(double now_s, std::size_t uav, UavOutcome& outcome, const PlanResult& result,
-            double elapsed_ms);
+            std::optional<std::size_t> policy_work, double elapsed_ms);
   // A plan handed to the UAV's autopilot, from where it was (for the trace).
   void plan_flown(double now_s, std::size_t uav, PlanStatus status, std::vector<Vec2> path_m,
                   CellsByStep dangerous_cells_by_step);

@@ -34,11 +34,12 @@ class World::Pilots final : public PilotDriver {
     flight(pilot.track).autopilot.pursuit = PathPursuit();
   }
 
-  bool apply(const Pilot& pilot, PlanResult& result, double elapsed_ms) override {
+  bool apply(const Pilot& pilot, Decision& decision, double elapsed_ms) override {
     const std::size_t uav = world_.flight_of_track_[pilot.track];
     FlyingUav& f = flight(pilot.track);
     const double now = world_.time_s();
-    world_.recorder_.plan(now, uav, f.outcome, result, elapsed_ms);
+    PlanResult& result = decision.plan;
+    world_.recorder_.plan(now, uav, f.outcome, result, decision.policy_work, elapsed_ms);
     if (result.status == PlanStatus::kKeepPlan) return false;  // fly on as claimed
     if (result.status == PlanStatus::kKeepRoute) {
       f.autopilot.pursuit = PathPursuit();
@@ -76,9 +77,7 @@ World::World(Scenario scenario, Preset preset, const PlannerFactory& make_planne
       max_ticks_(std::int64_t(std::ceil(preset_.sim.max_time_s / preset_.sim.tick_s - 1e-9))) {
   const SimParams& sim = preset_.sim;
   for (const auto& m : scenario_.uavs) {
-    FlyingUav f;
-    f.mission = &m;
-    f.planner = make_planner();
+    FlyingUav f(m, make_planner());
     f.cooperative = m.cooperative;
     f.autopilot.pose = {m.start, !m.heading_rad && sim.start_north ? 0.0 : m.initial_heading_rad()};
     f.autopilot.leg_from = m.start;
@@ -166,7 +165,7 @@ void World::decide() {
     if (!f.cooperative || f.autopilot.finished(*f.mission)) continue;
     const auto& waypoints = f.mission->waypoints;
     const std::size_t next = f.autopilot.next_waypoint;
-    pilots.push_back({t, f.planner.get(), &f.avoidance, f.pose(), f.mission->spec, waypoints[next],
+    pilots.push_back({t, &f.planner, &f.avoidance, f.pose(), f.mission->spec, waypoints[next],
                       std::span<const Vec2>(waypoints).subspan(next + 1)});
   }
   Pilots driver(*this);

@@ -9,13 +9,14 @@
 //   judge  crashes and conflicts of the tick (CrashJudge), waypoints reached, metrics
 //          (MetricsRecorder) -- the two phases of RVO2's doStep.
 // simulate() is a loop over step(); anything else that wants the world one step at a time
-// (the Python environment) drives the same object. The World knows planners only through
-// PathPlanner.
+// (the Python environment) drives the same object. The World knows planners only through their
+// two fronts (plan/planner.hpp, plan/velocity_policy.hpp), and asks them through the controller.
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "plan/planner.hpp"
@@ -33,7 +34,7 @@ struct SimOptions {
   std::string planner_name;
   bool record_trace = false;
   // Threads on which the re-plans of a decision step are asked at once, when the planner plans
-  // independently (PathPlanner::plans_independently): the metrics are the same whatever the
+  // independently (Planner::plans_independently): the metrics are the same whatever the
   // count, but for the planning times. 1 for studies, whose runs are already parallel.
   int planning_threads = 1;
 };
@@ -45,8 +46,10 @@ struct RunOutput {
 
 // One UAV as the world flies it.
 struct FlyingUav {
+  FlyingUav(const UavMission& m, Planner p) : mission(&m), planner(std::move(p)) {}
+
   const UavMission* mission = nullptr;
-  std::unique_ptr<PathPlanner> planner;
+  Planner planner;
   Autopilot autopilot;
   AvoidanceState avoidance;
   Vec2 position_at_last_step;

@@ -109,15 +109,14 @@ struct Asked {
 
 class Recording : public PathPlanner {
  public:
-  Recording(std::unique_ptr<PathPlanner> inner, std::vector<Asked>* asked)
-      : inner_(std::move(inner)), asked_(asked) {}
+  Recording(Planner inner, std::vector<Asked>* asked) : inner_(std::move(inner)), asked_(asked) {}
   PlanResult plan(const PlanRequest& r) override {
     asked_->push_back({r.now_s, {r.intruder_ids.begin(), r.intruder_ids.end()}});
-    return inner_->plan(r);
+    return inner_.path_planner()->plan(r);
   }
 
  private:
-  std::unique_ptr<PathPlanner> inner_;
+  Planner inner_;
   std::vector<Asked>* asked_;
 };
 
@@ -127,7 +126,7 @@ TEST(AvoidanceLoop, TheLinkDecidesThroughTheSimulatorsController) {
   std::vector<std::vector<Asked>> asked(2);
   std::size_t made = 0;
   const PlannerFactory inner = find_planner("astar-conservative")->configure({});
-  const PlannerFactory recording = [&]() -> std::unique_ptr<PathPlanner> {
+  const PlannerFactory recording = [&]() -> Planner {
     return std::make_unique<Recording>(inner(), &asked.at(made++));
   };
   const auto r = fly(head_on(), recording, true, preset);

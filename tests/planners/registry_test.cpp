@@ -9,6 +9,7 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
+#include "support/planner_context.hpp"
 
 namespace uavca {
 namespace {
@@ -46,8 +47,18 @@ TEST(Registry, SaysOfEachPlannerWhatItIs) {
     EXPECT_EQ(e.colour.size(), 7u) << e.name;
     EXPECT_EQ(e.colour.find_first_not_of("#0123456789abcdef"), std::string::npos) << e.name;
     EXPECT_TRUE(colours.insert(e.colour).second) << e.name << " shares " << e.colour;
-    if (e.name == "mdp") continue;  // an instance needs its solved policy (tests/planners/mdp)
-    EXPECT_EQ(e.configure({})()->plans_independently(), e.plans_independently) << e.name;
+    // The mdp planner's policy from the tests' cache, solved there once.
+    const Planner made = e.configure({}, testing_support::test_planner_context())();
+    EXPECT_EQ(made.plans_independently(), e.plans_independently) << e.name;
+    // The family it is listed in is the front its factory's planners sit behind, and a velocity
+    // policy's work unit is what its instances count.
+    EXPECT_EQ(made.family(), e.family) << e.name;
+    EXPECT_EQ(made.path_planner() != nullptr, e.family == PlannerFamily::kPathPlanner) << e.name;
+    EXPECT_EQ(made.velocity_policy() != nullptr, e.family == PlannerFamily::kVelocityPolicy)
+        << e.name;
+    EXPECT_EQ(made.velocity_policy() ? std::string(made.velocity_policy()->work_unit()) : "",
+              e.work_unit)
+        << e.name;
   }
   const std::string independent = independent_planner_names();
   EXPECT_NE(independent.find("astar-conservative"), std::string::npos);
@@ -110,10 +121,13 @@ TEST(Registry, ConfigureMakesAFreshPlannerPerCall) {
   for (const auto& e : planner_registry()) {
     const PlannerFactory make = e.configure({});
     ASSERT_TRUE(make) << e.name;
-    auto a = make();
-    auto b = make();
-    ASSERT_NE(a, nullptr) << e.name;
-    EXPECT_NE(a.get(), b.get()) << e.name;
+    const auto instance = [](const Planner& p) -> const void* {
+      return p.path_planner() ? static_cast<const void*>(p.path_planner()) : p.velocity_policy();
+    };
+    const Planner a = make();
+    const Planner b = make();
+    ASSERT_NE(instance(a), nullptr) << e.name;
+    EXPECT_NE(instance(a), instance(b)) << e.name;
   }
 }
 
@@ -178,7 +192,8 @@ TEST(Registry, TheComparisonPlannersAreRegistered) {
     const PlannerEntry* e = find_planner(name);
     ASSERT_NE(e, nullptr) << name;
     EXPECT_FALSE(e->params.empty()) << name;
-    EXPECT_NE(e->configure({})(), nullptr) << name;
+    const Planner made = e->configure({})();
+    EXPECT_TRUE(made.path_planner() || made.velocity_policy()) << name;
   }
   // Their own parameters carry the planner's name, so one --set list can serve a study of all.
   EXPECT_TRUE(find_planner("dsas")->accepts("dsas.min_leg_m"));
@@ -205,16 +220,19 @@ TEST(Registry, ConfiguredParametersReachThePlanner) {
   for (const char* name : {"astar-conservative", "astar-aggressive"}) {
     const std::vector<ParamOverride> o{{"node_budget", "1"}};
     auto planner = find_planner(name)->configure(o)();
-    EXPECT_EQ(planner->plan(far_goal_request(field)).status, PlanStatus::kBudgetExhausted) << name;
+    EXPECT_EQ(planner.path_planner()->plan(far_goal_request(field)).status,
+              PlanStatus::kBudgetExhausted)
+        << name;
     auto unlimited = find_planner(name)->configure({})();
-    EXPECT_EQ(unlimited->plan(far_goal_request(field)).status, PlanStatus::kPlanned) << name;
+    EXPECT_EQ(unlimited.path_planner()->plan(far_goal_request(field)).status, PlanStatus::kPlanned)
+        << name;
   }
 }
 
 TEST(Registry, NoneKeepsTheRoute) {
   const Field field{500.0, 5.0};
   auto planner = find_planner("none")->configure({})();
-  const PlanResult r = planner->plan(far_goal_request(field));
+  const PlanResult r = planner.path_planner()->plan(far_goal_request(field));
   EXPECT_EQ(r.status, PlanStatus::kKeepRoute);
   EXPECT_TRUE(r.path_m.empty());
   EXPECT_FALSE(is_fallback(r.status));

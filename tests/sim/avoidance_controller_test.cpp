@@ -1,14 +1,20 @@
 // The decide phase alone, with a driver that records what it is told and planners that record
 // what they are asked: the hold, the re-plan cadence, a refused pilot, shared intent and its
-// refresh within a step, worked out by hand from thesis 3.3 and SPEC 3.
+// refresh within a step, worked out by hand from thesis 3.3 and SPEC 3; and a velocity policy,
+// asked at every decision step while the hold is on and never otherwise, its command handed to
+// the driver as the path that flies it, with its work.
 #include "sim/avoidance_controller.hpp"
 
 #include <gtest/gtest.h>
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/angle.hpp"
+#include "sim/guidance.hpp"
 
 namespace uavca {
 namespace {
@@ -63,14 +69,16 @@ class RecordingDriver : public PilotDriver {
   }
   void cruise(const Pilot& p) override { ++cruised[p.track]; }
   bool may_plan(const Pilot& p) override { return !refuse.contains(p.track); }
-  bool apply(const Pilot& p, PlanResult& r, double elapsed_ms) override {
+  bool apply(const Pilot& p, Decision& d, double elapsed_ms) override {
     EXPECT_GE(elapsed_ms, 0.0);
-    EXPECT_EQ(r.status, PlanStatus::kPlanned);
+    EXPECT_EQ(d.plan.status, PlanStatus::kPlanned);
     ++plans_applied[p.track];
+    last[p.track] = d;
     return true;
   }
   std::map<std::size_t, int> claims_made, cruised, plans_applied;
   std::map<std::size_t, bool> refuse;
+  std::map<std::size_t, Decision> last;  // the last decision applied, by track
 };
 
 // Two UAVs head on 200 m apart, closing at 10 m/s: a conflict 20 s ahead, inside the 175 m
@@ -84,21 +92,41 @@ AirPicture head_on_picture(double gap_m, bool third_cooperative = true) {
   return p;
 }
 
-struct Fixture {
-  explicit Fixture(bool reads_paths, double replan_period_s = 1.0)
+// Counts its calls; commands a heading 10 degrees right of north for two steps, counting 7.
+class CountingPolicy : public VelocityPolicy {
+ public:
+  PolicyResult command(const PolicyRequest& r) override {
+    ++calls;
+    intruders.push_back(r.intruders.size());
+    return {VelocityCommand::heading(deg_to_rad(10.0), 2.0 * r.step_s), 7};
+  }
+  std::string_view work_unit() const override { return "things"; }
+  int calls = 0;
+  std::vector<std::size_t> intruders;  // how many it saw, call by call
+};
+
+// Three pilots, with recording path planners or counting velocity policies.
+template <class P>
+struct BasicFixture {
+  template <class... Args>
+  explicit BasicFixture(double replan_period_s, Args... args)
       : controller([&] {
           ControllerSettings s;
           s.detect.replan_period_s = replan_period_s;
           return s;
         }()) {
-    for (int i = 0; i < 3; ++i) planners.push_back(std::make_unique<RecordingPlanner>(reads_paths));
+    for (int i = 0; i < 3; ++i) {
+      auto p = std::make_unique<P>(args...);
+      planners.push_back(p.get());
+      held.emplace_back(std::move(p));
+    }
     states.resize(3);
   }
   void step(double now_s, const AirPicture& picture) {
     std::vector<Pilot> pilots;
     for (std::size_t t = 0; t < 3; ++t) {
       pilots.push_back({t,
-                        planners[t].get(),
+                        &held[t],
                         &states[t],
                         {picture.tracks[t].position_m, 0.0},
                         UavSpec{},
@@ -109,10 +137,17 @@ struct Fixture {
   }
   AvoidanceController controller;
   Field field{2000.0, 5.0};
-  std::vector<std::unique_ptr<RecordingPlanner>> planners;
+  std::vector<P*> planners;
+  std::vector<Planner> held;
   std::vector<AvoidanceState> states;
   RecordingDriver driver;
 };
+
+struct Fixture : BasicFixture<RecordingPlanner> {
+  explicit Fixture(bool reads_paths, double replan_period_s = 1.0)
+      : BasicFixture(replan_period_s, reads_paths) {}
+};
+using PolicyFixture = BasicFixture<CountingPolicy>;
 
 TEST(AvoidanceController, OnlyThoseInConflictAvoidAndEachIsAskedAtOnce) {
   Fixture f(false);
@@ -194,6 +229,81 @@ TEST(AvoidanceController, TheHoldOutlastsTheConflict) {
   EXPECT_FALSE(f.states[0].avoiding());
   EXPECT_EQ(f.planners[0]->asked.size(), 35u);
   EXPECT_EQ(f.planners[0]->asked.back().now_s, 34.0);
+}
+
+}  // namespace
+}  // namespace uavca
+
+namespace uavca {
+namespace {
+
+// UAVs 0 and 1 150 m apart and flying apart: each in the other's alert range, no conflict.
+AirPicture diverging_picture() {
+  AirPicture p;
+  p.add({{175, 250}, {-5, 0}}, 11, true);
+  p.add({{325, 250}, {5, 0}}, 22, true);
+  p.add({{1900, 1900}, {0, 5}}, 33, true);
+  p.see(DetectParams{});
+  return p;
+}
+
+// By hand, from the hold's rules (thesis 3.3; AvoidanceHold): the conflict at 0 s starts UAV 0's
+// 35 s hold, so it avoids at 0 to 34 s whatever it sees (35 calls); at 35 and 36 s the hold is
+// over but UAV 1 is inside its alert range, so it goes on (2); at 37 to 39 s nobody is, so it
+// cruises (0); the conflict at 40 s starts a new hold, so it avoids at 40 to 42 s (3): 40
+// calls. UAV 2, never within 175 m of anyone, is never asked.
+TEST(AvoidanceControllerPolicy, AskedEveryDecisionStepWhileTheHoldIsOnAndNeverOtherwise) {
+  PolicyFixture f(1.0);
+  std::vector<int> asked_at;  // the steps at which UAV 0's policy was asked
+  const auto step = [&](int k, const AirPicture& p) {
+    const int before = f.planners[0]->calls;
+    f.step(double(k), p);
+    if (f.planners[0]->calls > before) asked_at.push_back(k);
+    EXPECT_LE(f.planners[0]->calls - before, 1) << "once a step at most, at " << k;
+  };
+  step(0, head_on_picture(100));
+  for (int k = 1; k <= 34; ++k) step(k, head_on_picture(1500));
+  for (int k = 35; k <= 36; ++k) step(k, diverging_picture());
+  for (int k = 37; k <= 39; ++k) step(k, head_on_picture(1500));
+  step(40, head_on_picture(100));
+  for (int k = 41; k <= 42; ++k) step(k, head_on_picture(1500));
+
+  std::vector<int> expected;
+  for (int k = 0; k <= 36; ++k) expected.push_back(k);
+  for (int k = 40; k <= 42; ++k) expected.push_back(k);
+  EXPECT_EQ(asked_at, expected);
+  EXPECT_EQ(f.planners[0]->calls, 40);
+  EXPECT_EQ(f.planners[1]->calls, 40);
+  EXPECT_EQ(f.planners[2]->calls, 0);
+  EXPECT_EQ(f.driver.cruised[0], 3);
+  EXPECT_EQ(f.driver.cruised[2], 43);
+  EXPECT_EQ(f.driver.plans_applied[0], 40);
+  // It sees its intruder only while one is inside its alert range: at 0, 35, 36 and 40 s.
+  std::size_t saw = 0;
+  for (const std::size_t n : f.planners[0]->intruders) saw += n;
+  EXPECT_EQ(saw, 4u);
+}
+
+// Its command reaches the driver as the path that flies it, and its count as policy work, not
+// as nodes expanded: a heading of 10 degrees for two 1 s steps at 5 m/s from (200, 250) is the
+// points 5 and 10 m along it, then the goal.
+TEST(AvoidanceControllerPolicy, TheDriverGetsTheCommandsPathAndItsWork) {
+  PolicyFixture f(1.0);
+  f.step(0.0, head_on_picture(100));
+  ASSERT_EQ(f.driver.last.count(0), 1u);
+  const Decision& d = f.driver.last.at(0);
+  ASSERT_TRUE(d.policy_work.has_value());
+  EXPECT_EQ(*d.policy_work, 7u);
+  EXPECT_EQ(d.plan.nodes_expanded, 0u);
+  const Vec2 along{std::sin(deg_to_rad(10.0)), std::cos(deg_to_rad(10.0))};
+  ASSERT_EQ(d.plan.path_m.size(), 3u);
+  EXPECT_NEAR(distance(d.plan.path_m[0], Vec2{200, 250} + along * 5.0), 0.0, 1e-12);
+  EXPECT_NEAR(distance(d.plan.path_m[1], Vec2{200, 250} + along * 10.0), 0.0, 1e-12);
+  EXPECT_EQ(d.plan.path_m[2], (Vec2{0, 0}));  // UAV 0's goal
+  // A path planner's decision carries no policy work.
+  Fixture g(false);
+  g.step(0.0, head_on_picture(100));
+  EXPECT_FALSE(g.driver.last.at(0).policy_work.has_value());
 }
 
 }  // namespace

@@ -70,10 +70,10 @@ TEST(ParallelPlanning, TheSameRunOnAnyNumberOfThreads) {
 TEST(ParallelPlanning, OnlyPlannersThatPlanIndependentlySaySo) {
   for (const std::string planner :
        {"none", "astar-conservative", "astar-aggressive", "orca", "sipp", "dsas"}) {
-    EXPECT_TRUE(find_planner(planner)->configure({})()->plans_independently()) << planner;
+    EXPECT_TRUE(find_planner(planner)->configure({})().plans_independently()) << planner;
   }
   // Cooperative planning is prioritised: each UAV plans around the claims made before it.
-  EXPECT_FALSE(find_planner("cooperative")->configure({})()->plans_independently());
+  EXPECT_FALSE(find_planner("cooperative")->configure({})().plans_independently());
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ const ParamTable<ApfParams>& ApfParams::table() {
   return t;
 }
 
-Vec2 apf_repulsion(const PlanRequest& request, const ApfParams& params) {
+Vec2 apf_repulsion(const PolicyRequest& request, const ApfParams& params) {
   const Track own{request.own.position, request.own_velocity_mps};
   const Vec2 heading = heading_unit(request.own.heading_rad);
   Vec2 total;
@@ -48,7 +48,7 @@ Vec2 apf_repulsion(const PlanRequest& request, const ApfParams& params) {
   return total;
 }
 
-Vec2 apf_resultant(const PlanRequest& request, const ApfParams& params) {
+Vec2 apf_resultant(const PolicyRequest& request, const ApfParams& params) {
   return attraction(request.own.position, request.goal_m, params.attraction_kind(),
                     params.attraction_gain) +
          apf_repulsion(request, params);
@@ -61,11 +61,10 @@ ApfPlanner::ApfPlanner(const ApfParams& params) : params_(params) {
   ApfParams::table().check(params_);
 }
 
-PlanResult ApfPlanner::plan(const PlanRequest& request) {
-  PlanResult out;
-  out.status = PlanStatus::kPlanned;
-  out.path_m = reactive_path(request, steered_heading(request, apf_resultant(request, params_)));
-  out.nodes_expanded = request.intruders.size();  // one force term per intruder
+PolicyResult ApfPlanner::command(const PolicyRequest& request) {
+  PolicyResult out;
+  out.command = steered_command(request, steered_heading(request, apf_resultant(request, params_)));
+  out.work = request.intruders.size();  // one force term per intruder
   return out;
 }
 

@@ -43,7 +43,7 @@ double goal_growth_scale(double goal_distance_m, const ForceFieldParams& params)
   return 1.0 + params.goal_growth * nearness;
 }
 
-EllipticalField own_field(const PlanRequest& request, const ForceFieldParams& params) {
+EllipticalField own_field(const PolicyRequest& request, const ForceFieldParams& params) {
   const double scale = goal_growth_scale(distance(request.own.position, request.goal_m), params);
   // The heading, not the last movement: it is where the UAV's field points as it decides.
   const Vec2 velocity = heading_unit(request.own.heading_rad) * norm(request.own_velocity_mps);
@@ -62,7 +62,7 @@ double field_magnitude(double elliptical_distance, double gain) {
   return gain * (1.0 / rho - 1.0) / (rho * rho);
 }
 
-Vec2 force_field_repulsion(const PlanRequest& request, const ForceFieldParams& params) {
+Vec2 force_field_repulsion(const PolicyRequest& request, const ForceFieldParams& params) {
   const Vec2 own_m = request.own.position;
   const Vec2 heading = heading_unit(request.own.heading_rad);
   const EllipticalField mine = own_field(request, params);
@@ -88,7 +88,7 @@ Vec2 force_field_repulsion(const PlanRequest& request, const ForceFieldParams& p
   return total;
 }
 
-Vec2 force_field_resultant(const PlanRequest& request, const ForceFieldParams& params) {
+Vec2 force_field_resultant(const PolicyRequest& request, const ForceFieldParams& params) {
   return attraction(request.own.position, request.goal_m, AttractionKind::kUnit,
                     params.attraction_gain) +
          force_field_repulsion(request, params);
@@ -98,12 +98,11 @@ ForceFieldPlanner::ForceFieldPlanner(const ForceFieldParams& params) : params_(p
   ForceFieldParams::table().check(params_);
 }
 
-PlanResult ForceFieldPlanner::plan(const PlanRequest& request) {
-  PlanResult out;
-  out.status = PlanStatus::kPlanned;
-  out.path_m =
-      reactive_path(request, steered_heading(request, force_field_resultant(request, params_)));
-  out.nodes_expanded = request.intruders.size();  // one force term per intruder
+PolicyResult ForceFieldPlanner::command(const PolicyRequest& request) {
+  PolicyResult out;
+  out.command =
+      steered_command(request, steered_heading(request, force_field_resultant(request, params_)));
+  out.work = request.intruders.size();  // one force term per intruder
   return out;
 }
 

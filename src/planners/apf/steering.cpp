@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/angle.hpp"
-#include "plan/heading_path.hpp"
 
 namespace uavca {
 namespace {
@@ -13,10 +12,12 @@ namespace {
 constexpr double kVanishingForce = 1e-9;
 // Within this of straight back, left and right are the same turn; the right one is taken.
 constexpr double kStraightBack_rad = deg_to_rad(5.0);
+// Decision steps the steered heading is held before the UAV turns to the goal.
+constexpr double kHoldSteps = 2.0;
 
 }  // namespace
 
-double steered_heading(const PlanRequest& request, Vec2 force) {
+double steered_heading(const PolicyRequest& request, Vec2 force) {
   const double heading = request.own.heading_rad;
   if (norm(force) < kVanishingForce) return heading;
   double turn = wrap_pi(heading_of(force) - heading);
@@ -25,9 +26,8 @@ double steered_heading(const PlanRequest& request, Vec2 force) {
   return wrap_two_pi(heading + std::clamp(turn, -max_turn, max_turn));
 }
 
-std::vector<Vec2> reactive_path(const PlanRequest& request, double heading_rad) {
-  return heading_path(request.own.position, heading_rad, request.spec.speed_mps * request.step_s, 2,
-                      request.goal_m);
+VelocityCommand steered_command(const PolicyRequest& request, double heading_rad) {
+  return VelocityCommand::heading(heading_rad, kHoldSteps * request.step_s);
 }
 
 }  // namespace uavca

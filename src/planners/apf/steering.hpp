@@ -2,10 +2,8 @@
 // From a resultant force to something a fixed-wing UAV can fly. Khatib's robot follows the force
 // as an acceleration; a UAV at constant speed with a bounded turn rate can only take its
 // direction, and only as far as it can turn in one decision step.
-#include <vector>
-
 #include "core/vec2.hpp"
-#include "plan/planner.hpp"
+#include "plan/velocity_policy.hpp"
 
 namespace uavca {
 
@@ -14,11 +12,10 @@ namespace uavca {
 // into on the right, the rules-of-the-air side, so that the choice of side is the planner's and
 // not the rounding's. A vanishing force (a local minimum) keeps the current heading: a fixed-
 // wing UAV cannot stop there.
-[[nodiscard]] double steered_heading(const PlanRequest& request, Vec2 force);
+[[nodiscard]] double steered_heading(const PolicyRequest& request, Vec2 force);
 
-// The reactive plan: the points one and two decision steps' travel along `heading_rad`, then
-// the goal, so the plan ends at the goal as a plan should and the 10 m pure-pursuit look-ahead
-// aims along the chosen heading; the planner is asked again at the next decision step.
-[[nodiscard]] std::vector<Vec2> reactive_path(const PlanRequest& request, double heading_rad);
+// The command: `heading_rad` held for two decision steps, so that the 10 m pure-pursuit
+// look-ahead aims along it; the policy is asked again at the next decision step.
+[[nodiscard]] VelocityCommand steered_command(const PolicyRequest& request, double heading_rad);
 
 }  // namespace uavca

@@ -16,12 +16,10 @@ namespace {
 
 // Two scores this close (relative) are equal: they differ by rounding only.
 constexpr double kTieRelative = 1e-9;
-// The plan of a manoeuvre follows it for this many decision steps before it turns to the goal:
-// the 10 m pure-pursuit look-ahead (two steps at 5 m/s) aims along the manoeuvre for the whole
-// decision step, until the planner is asked again, and not at the leg to the goal behind it.
+// A manoeuvre is held for this many decision steps before the UAV turns to the goal: the 10 m
+// pure-pursuit look-ahead (two steps at 5 m/s) aims along the manoeuvre for the whole decision
+// step, until the policy is asked again, and not at the leg to the goal behind it.
 constexpr double kManoeuvreSteps = 3.0;
-// Points along the arc per decision step.
-constexpr int kArcPointsPerStep = 2;
 // The route's value is summed over at most this many steps (a half turn takes 9 at 22 deg/s).
 constexpr int kRouteStepsMax = 1000;
 
@@ -41,53 +39,32 @@ void check_same_model(const MdpParams& params, const MdpParams& policy_params) {
   }
 }
 
-// Points along a constant-rate turn of `turn_rate_rad_s` (signed) for `duration_s`, from the
-// UAV's pose, as fly_tick flies it.
-std::vector<Vec2> arc_points(const PlanRequest& r, double turn_rate_rad_s, double duration_s) {
-  std::vector<Vec2> points;
-  const int n = std::max(1, int(std::ceil(duration_s / r.step_s * kArcPointsPerStep - 1e-9)));
-  for (int i = 1; i <= n; ++i) {
-    const double t = duration_s * i / n;
-    const double half = 0.5 * turn_rate_rad_s * t;
-    const double sinc = std::abs(half) < 1e-4 ? 1.0 - half * half / 6.0 : std::sin(half) / half;
-    points.push_back(r.own.position +
-                     heading_unit(r.own.heading_rad + half) * (r.spec.speed_mps * t * sinc));
-  }
-  return points;
-}
-
-std::vector<Vec2> path_of(const PlanRequest& r, const MdpDecision& d) {
+VelocityCommand command_of(const PolicyRequest& r, const MdpDecision& d) {
   const double rate = r.spec.max_turn_rate_rad_s;
-  std::vector<Vec2> path;
+  const double hold_s = kManoeuvreSteps * r.step_s;
   switch (d.manoeuvre) {
-    case MdpManoeuvre::kHold: {
-      const Vec2 step = heading_unit(r.own.heading_rad) * (r.spec.speed_mps * r.step_s);
-      path = {r.own.position + step * kManoeuvreSteps};
-      break;
-    }
+    case MdpManoeuvre::kHold:
+      return VelocityCommand::turn(0.0, hold_s);
     case MdpManoeuvre::kLeft:
     case MdpManoeuvre::kRight:
-      path = arc_points(r, d.manoeuvre == MdpManoeuvre::kLeft ? -rate : rate,
-                        kManoeuvreSteps * r.step_s);
-      break;
+      return VelocityCommand::turn(d.manoeuvre == MdpManoeuvre::kLeft ? -rate : rate, hold_s);
     case MdpManoeuvre::kTowardGoal: {
       // Straight at the goal when one step's turn reaches its bearing; else along the turn
       // until the UAV faces it (at most kManoeuvreSteps steps), then at it.
       const double bearing = wrap_pi(heading_to_goal(r) - r.own.heading_rad);
       if (std::abs(bearing) > rate * r.step_s && rate > 0.0) {
-        path = arc_points(r, bearing > 0 ? rate : -rate,
-                          std::min(std::abs(bearing) / rate, kManoeuvreSteps * r.step_s));
+        return VelocityCommand::turn(bearing > 0 ? rate : -rate,
+                                     std::min(std::abs(bearing) / rate, hold_s));
       }
       break;
     }
   }
-  path.push_back(r.goal_m);
-  return path;
+  return VelocityCommand::to_goal();
 }
 
 }  // namespace
 
-double heading_to_goal(const PlanRequest& r) {
+double heading_to_goal(const PolicyRequest& r) {
   const Vec2 d = r.goal_m - r.own.position;
   return norm2(d) == 0.0 ? r.own.heading_rad : heading_of(d);
 }
@@ -118,7 +95,7 @@ double route_value(double bearing_rad, double max_turn_rad, const MdpParams& par
   return value;
 }
 
-MdpDecision mdp_decide(const Policy& policy, const MdpParams& params, const PlanRequest& r) {
+MdpDecision mdp_decide(const Policy& policy, const MdpParams& params, const PolicyRequest& r) {
   const EncounterModel& model = policy.model();
   const double model_turn = model.action_turn_rad(MdpAction::kRight);
   const double bearing = wrap_pi(heading_to_goal(r) - r.own.heading_rad);
@@ -173,12 +150,12 @@ MdpPlanner::MdpPlanner(const MdpParams& params, std::shared_ptr<const Policy> po
   check_same_model(params_, policy_->params());
 }
 
-PlanResult MdpPlanner::plan(const PlanRequest& request) {
+PolicyResult MdpPlanner::command(const PolicyRequest& request) {
   const MdpDecision d = mdp_decide(*policy_, params_, request);
-  PlanResult out;
-  out.status = PlanStatus::kPlanned;
-  out.path_m = path_of(request, d);
-  out.nodes_expanded = std::size_t(d.intruders_on_grid);  // one backup per intruder on the grid
+  PolicyResult out;
+  out.command = command_of(request, d);
+  // One Bellman backup (EncounterModel::safety_value) per intruder on the grid and manoeuvre.
+  out.work = std::size_t(d.intruders_on_grid) * std::size_t(kMdpManoeuvreCount);
   return out;
 }
 

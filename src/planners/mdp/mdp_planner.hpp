@@ -3,7 +3,10 @@
 // and Kaelbling, AIAA GNC 2010, doi:10.2514/6.2010-8040; thesis 2.2.1). The pairwise encounter
 // model (encounter_model.hpp) is solved once by value iteration into a value table, cached on
 // disk (policy_file.hpp) and shared read-only by the planners of every UAV; online, each call
-// scores the three actions against the intruders and flies the best one for a decision step.
+// scores the three actions against the intruders and commands the best one for a decision step
+// (a velocity policy: a turn at the full rate either way or none, held for three decision steps
+// so that the 10 m pure-pursuit look-ahead aims along it, or the turn toward the goal). Its
+// work is the value backups it computed: one for each intruder on the grid and manoeuvre.
 //
 // The route. The model's state has no goal, and its "hold" is straight flight; a 4-D state with
 // the goal bearing would multiply the solve by the bearing bins. Online, the route is valued
@@ -29,6 +32,7 @@
 #include <span>
 
 #include "plan/planner.hpp"
+#include "plan/velocity_policy.hpp"
 #include "planners/mdp/mdp_params.hpp"
 #include "planners/mdp/policy.hpp"
 
@@ -55,18 +59,19 @@ struct MdpDecision {
 [[nodiscard]] double route_value(double bearing_rad, double max_turn_rad, const MdpParams& params);
 
 // The heading from the UAV to its goal (its own heading when it is at the goal).
-[[nodiscard]] double heading_to_goal(const PlanRequest& request);
+[[nodiscard]] double heading_to_goal(const PolicyRequest& request);
 
 // One decision, from the request alone (pure, for tests).
 [[nodiscard]] MdpDecision mdp_decide(const Policy& policy, const MdpParams& params,
-                                     const PlanRequest& request);
+                                     const PolicyRequest& request);
 
-class MdpPlanner final : public PathPlanner {
+class MdpPlanner final : public VelocityPolicy {
  public:
   // Shares a policy already solved for the same model parameters (InputError otherwise).
   MdpPlanner(const MdpParams& params, std::shared_ptr<const Policy> policy);
 
-  [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] PolicyResult command(const PolicyRequest& request) override;
+  [[nodiscard]] std::string_view work_unit() const override { return "value backups"; }
   [[nodiscard]] const std::shared_ptr<const Policy>& policy() const { return policy_; }
 
  private:

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "core/angle.hpp"
-#include "plan/heading_path.hpp"
 #include "planners/orca/orca_half_plane.hpp"
 
 namespace uavca {
@@ -13,9 +12,9 @@ namespace {
 // 1/2); a UAV that does not avoid leaves all of it to the own UAV.
 constexpr double kCooperativeShare = 0.5;
 constexpr double kWholeShare = 1.0;
-// Decision steps of travel along the chosen heading before the plan turns to the goal: the
-// 10 m pure-pursuit look-ahead then aims along the heading for the whole step.
-constexpr int kPathSteps = 3;
+// Decision steps the chosen heading is held before the UAV turns to the goal: the 10 m
+// pure-pursuit look-ahead then aims along the heading for the whole step.
+constexpr double kHoldSteps = 3.0;
 
 }  // namespace
 
@@ -23,7 +22,7 @@ OrcaPlanner::OrcaPlanner(const OrcaParams& params) : params_(params) {
   OrcaParams::table().check(params_);
 }
 
-PlanResult OrcaPlanner::plan(const PlanRequest& request) {
+PolicyResult OrcaPlanner::command(const PolicyRequest& request) {
   const Vec2 own_m = request.own.position;
   const double speed = request.spec.speed_mps;
 
@@ -46,9 +45,8 @@ PlanResult OrcaPlanner::plan(const PlanRequest& request) {
                                       cooperative ? kCooperativeShare : kWholeShare));
   }
 
-  PlanResult out;
-  out.status = PlanStatus::kPlanned;
-  out.nodes_expanded = planes_.size();  // one half-plane per neighbour
+  PolicyResult out;
+  out.work = planes_.size();  // one half-plane per neighbour
   const Vec2 to_goal = request.goal_m - own_m;
   const double goal_distance = norm(to_goal);
   const Vec2 preferred = goal_distance > 0.0 ? to_goal * (speed / goal_distance)
@@ -61,14 +59,14 @@ PlanResult OrcaPlanner::plan(const PlanRequest& request) {
                                       -arc.max_turn_rad, arc.max_turn_rad);
   if (max_violation_mps(planes_, preferred) <= 0.0 &&
       max_violation_mps(planes_, heading_unit(arc.heading_rad + goal_turn) * speed) <= 0.0) {
-    out.path_m = {request.goal_m};
+    out.command = VelocityCommand::to_goal();
     return out;
   }
 
   // 3) The LP velocity, 4) what the UAV can fly of it.
   const LpSolution lp = lp_.solve(planes_, speed, preferred);
   const double heading = projection_.heading(planes_, arc, lp.velocity_mps);
-  out.path_m = heading_path(own_m, heading, speed * request.step_s, kPathSteps, request.goal_m);
+  out.command = VelocityCommand::heading(heading, kHoldSteps * request.step_s);
   return out;
 }
 

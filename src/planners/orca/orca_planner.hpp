@@ -15,14 +15,16 @@
 //      in a step, so the LP velocity is replaced by the flyable one, on that arc of the speed
 //      circle, that best satisfies the half-planes: the LP velocity itself when flyable, else
 //      the feasible heading nearest it, else the heading of least maximum violation.
-// The plan is reactive, like `apf`: points along the chosen heading, then the goal; with no
-// half-plane binding (the preferred velocity, and the heading toward the goal the UAV can
-// reach, satisfy them all) the plan goes straight to the goal. The simulator asks again at the
-// next decision step. All scratch memory (tree, half-planes, LP lines) stays in the instance.
+// A velocity policy, like `apf`: it commands the chosen heading, held for three decision steps
+// (so that the guidance's 10 m pure-pursuit look-ahead aims along it for the whole step), or,
+// with no half-plane binding (the preferred velocity, and the heading toward the goal the UAV
+// can reach, satisfy them all), straight at the goal. The simulator asks again at the next
+// decision step. Its work is the half-planes it built, one per neighbour. All scratch memory
+// (tree, half-planes, LP lines) stays in the instance.
 #include <cstddef>
 #include <vector>
 
-#include "plan/planner.hpp"
+#include "plan/velocity_policy.hpp"
 #include "planners/orca/fixed_wing.hpp"
 #include "planners/orca/half_plane.hpp"
 #include "planners/orca/linear_program.hpp"
@@ -31,14 +33,15 @@
 
 namespace uavca {
 
-class OrcaPlanner final : public PathPlanner {
+class OrcaPlanner final : public VelocityPolicy {
  public:
   // Throws InputError for parameters outside their table's ranges.
   explicit OrcaPlanner(const OrcaParams& params);
-  [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] PolicyResult command(const PolicyRequest& request) override;
+  [[nodiscard]] std::string_view work_unit() const override { return "half-planes"; }
   [[nodiscard]] bool plans_independently() const override { return true; }
 
-  // The half-planes of the last plan() (what the decision was made of; for tests).
+  // The half-planes of the last command() (what the decision was made of; for tests).
   [[nodiscard]] const std::vector<HalfPlane>& last_half_planes() const { return planes_; }
 
  private:

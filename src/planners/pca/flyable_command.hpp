@@ -2,8 +2,6 @@
 // From a commanded velocity to what a fixed-wing UAV can fly: constant speed, so only the
 // direction of the command counts, and at most the turn-rate limit times the decision step of
 // heading change, since the planner is asked again at the next step.
-#include <vector>
-
 #include "core/vec2.hpp"
 
 namespace uavca {
@@ -13,10 +11,5 @@ namespace uavca {
 // on the right, the rules-of-the-air side, so that the side is the planner's choice and not the
 // rounding's. A vanishing command keeps the heading: a fixed-wing UAV cannot stop.
 [[nodiscard]] double flyable_turn(double heading_rad, Vec2 desired, double max_turn_rad);
-
-// The reactive plan (plan/heading_path.hpp) has this many points along the heading: with three
-// decision steps' travel the simulator's 10 m pure-pursuit look-ahead stays on the chosen heading
-// for the whole decision step (5 m flown plus 10 m ahead at the thesis's 5 m/s).
-inline constexpr int kPcaPathSteps = 3;
 
 }  // namespace uavca

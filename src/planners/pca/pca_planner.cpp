@@ -1,7 +1,6 @@
 #include "planners/pca/pca_planner.hpp"
 
 #include "core/angle.hpp"
-#include "plan/heading_path.hpp"
 #include "planners/pca/flyable_command.hpp"
 #include "planners/pca/miss_vector_resolution.hpp"
 
@@ -14,16 +13,20 @@ constexpr double kMaxChangeSpeeds = 2.0;
 // Halvings of the turn back to the route when the whole of it would lose the separation: 5
 // leave a step's 22 degrees to within 0.7 degree.
 constexpr int kReturnHalvings = 5;
+// Decision steps the commanded heading is held before the UAV turns to the goal: with three
+// steps' travel the simulator's 10 m pure-pursuit look-ahead stays on it for the whole decision
+// step (5 m flown plus 10 m ahead at the thesis's 5 m/s).
+constexpr double kHoldSteps = 3.0;
 
 }  // namespace
 
-double own_share(const PlanRequest& request, std::size_t i, const PcaParams& params) {
+double own_share(const PolicyRequest& request, std::size_t i, const PcaParams& params) {
   const auto& intents = request.intruder_intents;
   const bool cooperative = i >= intents.size() || intents[i].cooperative();
   return cooperative ? params.cooperative_share : 1.0;
 }
 
-PcaResolution combined_resolution(const PlanRequest& request, const PcaParams& params) {
+PcaResolution combined_resolution(const PolicyRequest& request, const PcaParams& params) {
   const Track own{request.own.position, request.own_velocity_mps};
   const double max_change_mps = kMaxChangeSpeeds * request.spec.speed_mps;
   PcaResolution out;
@@ -38,7 +41,7 @@ PcaResolution combined_resolution(const PlanRequest& request, const PcaParams& p
   return out;
 }
 
-bool keeps_separation(const PlanRequest& request, const PcaParams& params, double heading_rad) {
+bool keeps_separation(const PolicyRequest& request, const PcaParams& params, double heading_rad) {
   const Track own{request.own.position, heading_unit(heading_rad) * request.spec.speed_mps};
   for (std::size_t i = 0; i < request.intruders.size(); ++i) {
     const ConflictCriteria criteria = params.criteria(own_share(request, i, params));
@@ -51,7 +54,8 @@ PcaPlanner::PcaPlanner(const PcaParams& params) : params_(params) {
   PcaParams::table().check(params_);
 }
 
-PcaPlanner::Return PcaPlanner::return_turn(const PlanRequest& request, double max_turn_rad) const {
+PcaPlanner::Return PcaPlanner::return_turn(const PolicyRequest& request,
+                                           double max_turn_rad) const {
   const double heading = request.own.heading_rad;
   const double full = flyable_turn(heading, request.goal_m - request.own.position, max_turn_rad);
   if (full == 0.0) return {0.0, 0};
@@ -70,7 +74,7 @@ PcaPlanner::Return PcaPlanner::return_turn(const PlanRequest& request, double ma
   return {kept * full, 1 + kReturnHalvings};
 }
 
-PlanResult PcaPlanner::plan(const PlanRequest& request) {
+PolicyResult PcaPlanner::command(const PolicyRequest& request) {
   const double heading = request.own.heading_rad;
   const double max_turn_rad = request.spec.max_turn_rate_rad_s * request.step_s;
   const PcaResolution resolution = combined_resolution(request, params_);
@@ -81,13 +85,12 @@ PlanResult PcaPlanner::plan(const PlanRequest& request) {
                    0}
           : return_turn(request, max_turn_rad);
 
-  PlanResult out;
-  out.status = PlanStatus::kPlanned;
-  out.path_m = heading_path(request.own.position, wrap_two_pi(heading + decided.turn_rad),
-                            request.spec.speed_mps * request.step_s, kPcaPathSteps, request.goal_m);
+  PolicyResult out;
+  out.command = VelocityCommand::heading(wrap_two_pi(heading + decided.turn_rad),
+                                         kHoldSteps * request.step_s);
   // Closest approaches computed: one per intruder, and one per intruder for each heading
   // checked on the way back.
-  out.nodes_expanded = request.intruders.size() * std::size_t(1 + decided.checks);
+  out.work = request.intruders.size() * std::size_t(1 + decided.checks);
   return out;
 }
 

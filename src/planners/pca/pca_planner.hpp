@@ -15,12 +15,13 @@
 //  4) with no conflict left, back to the route: the turn toward the goal (the next waypoint),
 //     as far of it as keeps the separation from every intruder flying on as it does now
 //     (halved a few times), so that coming back does not undo the resolution.
-// Reactive: the plan is one heading for the next decision step (flyable_command.hpp) and the
-// simulator asks again at the next. Decision time is O(N) in the intruders, with no allocation
-// but the returned plan.
+// A velocity policy: it commands one heading for the next decision step (flyable_command.hpp),
+// held for three steps so that the 10 m pure-pursuit look-ahead stays on it for the whole step,
+// and the simulator asks again at the next. Its work is the closest approaches it computed.
+// Decision time is O(N) in the intruders, with no allocation.
 #include <cstddef>
 
-#include "plan/planner.hpp"
+#include "plan/velocity_policy.hpp"
 #include "planners/pca/pca_params.hpp"
 
 namespace uavca {
@@ -32,22 +33,24 @@ struct PcaResolution {
 
 // The own's part of a resolution with intruder `i` of the request: all of it against a
 // non-cooperative intruder, `cooperative_share` otherwise (and with no intents shared).
-[[nodiscard]] double own_share(const PlanRequest& request, std::size_t i, const PcaParams& params);
+[[nodiscard]] double own_share(const PolicyRequest& request, std::size_t i,
+                               const PcaParams& params);
 
 // Steps 1 and 2 above, from the request's own and intruder tracks.
-[[nodiscard]] PcaResolution combined_resolution(const PlanRequest& request,
+[[nodiscard]] PcaResolution combined_resolution(const PolicyRequest& request,
                                                 const PcaParams& params);
 
 // Whether flying `heading_rad` at the UAV's speed leaves every intruder, flying on as it does
 // now, out of conflict (the criteria of step 1).
-[[nodiscard]] bool keeps_separation(const PlanRequest& request, const PcaParams& params,
+[[nodiscard]] bool keeps_separation(const PolicyRequest& request, const PcaParams& params,
                                     double heading_rad);
 
-class PcaPlanner final : public PathPlanner {
+class PcaPlanner final : public VelocityPolicy {
  public:
   // Throws InputError for parameters outside their table's ranges.
   explicit PcaPlanner(const PcaParams& params);
-  [[nodiscard]] PlanResult plan(const PlanRequest& request) override;
+  [[nodiscard]] PolicyResult command(const PolicyRequest& request) override;
+  [[nodiscard]] std::string_view work_unit() const override { return "closest approaches"; }
 
  private:
   struct Return {
@@ -55,7 +58,7 @@ class PcaPlanner final : public PathPlanner {
     int checks = 0;  // headings checked with keeps_separation
   };
   // Step 4: the turn back toward the goal.
-  [[nodiscard]] Return return_turn(const PlanRequest& request, double max_turn_rad) const;
+  [[nodiscard]] Return return_turn(const PolicyRequest& request, double max_turn_rad) const;
 
   PcaParams params_;
 };

@@ -1,5 +1,6 @@
-// The `apf` planner: the force's direction, its range, the head-on tie-break, a flyable plan
-// that ends at the goal, and its parameters' ranges.
+// The `apf` velocity policy: the force's direction, its range, the head-on tie-break, a flyable
+// heading (flown as the guidance flies it, ending at the goal), its work (one force term per
+// intruder), and its parameters' ranges.
 #include "planners/apf/apf_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -8,21 +9,23 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
-#include "support/thesis_field.hpp"
+#include "sim/guidance.hpp"
 
 namespace uavca {
 namespace {
 
-using testing_support::kThesisField;
-
-PlanRequest east_bound(const std::vector<Track>& intruders) {
-  PlanRequest r;
-  r.field = &kThesisField;
+PolicyRequest east_bound(const std::vector<Track>& intruders) {
+  PolicyRequest r;
   r.own = {{250.0, 250.0}, deg_to_rad(90.0)};
   r.own_velocity_mps = {5.0, 0.0};
   r.goal_m = {350.0, 250.0};
   r.intruders = intruders;
   return r;
+}
+
+// The path the guidance flies for the command.
+std::vector<Vec2> flown(const PolicyResult& out, const PolicyRequest& r) {
+  return command_path(out.command, r.own, r.spec.speed_mps, r.step_s, r.goal_m);
 }
 
 TEST(ApfForce, PointsAwayFromTheIntruderAndTowardTheGoal) {
@@ -73,33 +76,37 @@ TEST(ApfPlanner, HeadOnOnTheLineTurnsRight) {
   // The classic symmetric case: repulsion straight back along the line to the goal.
   const std::vector<Track> head_on{{{300.0, 250.0}, {-5.0, 0.0}}};
   ApfPlanner planner{ApfParams{}};
-  const PlanRequest r = east_bound(head_on);
-  const PlanResult out = planner.plan(r);
-  ASSERT_EQ(out.status, PlanStatus::kPlanned);
-  ASSERT_EQ(out.path_m.size(), 3u);
-  EXPECT_EQ(out.path_m.back(), r.goal_m);
-  const double turn = wrap_pi(heading_of(out.path_m[0] - r.own.position) - r.own.heading_rad);
+  const PolicyRequest r = east_bound(head_on);
+  const PolicyResult out = planner.command(r);
+  ASSERT_EQ(out.command.kind, VelocityCommand::Kind::kHeading);
+  EXPECT_EQ(out.command.hold_s, 2.0 * r.step_s);
+  EXPECT_EQ(out.work, 1u);
+  const std::vector<Vec2> path = flown(out, r);
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(path.back(), r.goal_m);
+  const double turn = wrap_pi(heading_of(path[0] - r.own.position) - r.own.heading_rad);
   EXPECT_GT(turn, 0.0);  // clockwise: to the right, south of east
   EXPECT_LE(turn, r.spec.max_turn_rate_rad_s * r.step_s + 1e-9);
 }
 
 TEST(ApfPlanner, NoIntruderFliesToTheGoal) {
   ApfPlanner planner{ApfParams{}};
-  const PlanRequest r = east_bound({});
-  const PlanResult out = planner.plan(r);
-  ASSERT_EQ(out.status, PlanStatus::kPlanned);
-  EXPECT_NEAR(out.path_m[0].y, 250.0, 1e-9);
-  EXPECT_NEAR(out.path_m[0].x, 255.0, 1e-9);
-  EXPECT_EQ(out.path_m.back(), r.goal_m);
+  const PolicyRequest r = east_bound({});
+  const PolicyResult out = planner.command(r);
+  const std::vector<Vec2> path = flown(out, r);
+  EXPECT_NEAR(path[0].y, 250.0, 1e-9);
+  EXPECT_NEAR(path[0].x, 255.0, 1e-9);
+  EXPECT_EQ(path.back(), r.goal_m);
+  EXPECT_EQ(out.work, 0u);
 }
 
 TEST(ApfPlanner, TurnsNoFasterThanTheUavCan) {
   // Goal straight behind, no intruder: one step's turn at most, on the right.
-  PlanRequest r = east_bound({});
+  PolicyRequest r = east_bound({});
   r.goal_m = {100.0, 250.0};
   ApfPlanner planner{ApfParams{}};
-  const PlanResult out = planner.plan(r);
-  const double turn = wrap_pi(heading_of(out.path_m[0] - r.own.position) - r.own.heading_rad);
+  const PolicyResult out = planner.command(r);
+  const double turn = wrap_pi(heading_of(flown(out, r)[0] - r.own.position) - r.own.heading_rad);
   EXPECT_NEAR(turn, r.spec.max_turn_rate_rad_s * r.step_s, 1e-9);
 }
 

@@ -8,16 +8,13 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
-#include "support/thesis_field.hpp"
+#include "sim/guidance.hpp"
 
 namespace uavca {
 namespace {
 
-using testing_support::kThesisField;
-
-PlanRequest north_bound(Vec2 own_m, const std::vector<Track>& intruders) {
-  PlanRequest r;
-  r.field = &kThesisField;
+PolicyRequest north_bound(Vec2 own_m, const std::vector<Track>& intruders) {
+  PolicyRequest r;
   r.own = {own_m, 0.0};
   r.own_velocity_mps = {0.0, 5.0};
   r.goal_m = own_m + Vec2{0.0, 200.0};  // beyond the growth range: own field at base size
@@ -43,7 +40,7 @@ TEST(ForceField, VanishesOutsideBothFields) {
   const ForceFieldParams params;
   // 100 m abeam of an intruder flying alongside: outside its field and own (59 m abeam).
   const std::vector<Track> alongside{{{350.0, 250.0}, {0.0, 5.0}}};
-  const PlanRequest r = north_bound({250.0, 250.0}, alongside);
+  const PolicyRequest r = north_bound({250.0, 250.0}, alongside);
   EXPECT_EQ(force_field_repulsion(r, params), Vec2{});
   const Vec2 f = force_field_resultant(r, params);
   EXPECT_NEAR(f.x, 0.0, 1e-12);
@@ -60,8 +57,8 @@ TEST(ForceField, OwnFieldGrowsAsTheWaypointNears) {
   EXPECT_DOUBLE_EQ(goal_growth_scale(50.0, params), 1.0);
   EXPECT_DOUBLE_EQ(goal_growth_scale(25.0, params), 1.25);
   EXPECT_DOUBLE_EQ(goal_growth_scale(0.0, params), 1.5);
-  PlanRequest far = north_bound({250.0, 250.0}, {});
-  PlanRequest near = far;
+  PolicyRequest far = north_bound({250.0, 250.0}, {});
+  PolicyRequest near = far;
   near.goal_m = {250.0, 260.0};
   const double far_reach = own_field(far, params).reach_m({0.0, 1.0});
   EXPECT_NEAR(far_reach, params.radius_m + params.ahead_s * 5.0, 1e-9);
@@ -77,13 +74,16 @@ TEST(ForceField, OwnFieldGrowsAsTheWaypointNears) {
 TEST(ForceFieldPlanner, HeadOnOnTheLineTurnsRight) {
   const std::vector<Track> head_on{{{250.0, 300.0}, {0.0, -5.0}}};
   ForceFieldPlanner planner{ForceFieldParams{}};
-  const PlanRequest r = north_bound({250.0, 250.0}, head_on);
-  const PlanResult out = planner.plan(r);
-  ASSERT_EQ(out.status, PlanStatus::kPlanned);
-  ASSERT_EQ(out.path_m.size(), 3u);
-  EXPECT_EQ(out.path_m.back(), r.goal_m);
-  EXPECT_GT(out.path_m[0].x, 250.0);  // east of north: to the right
-  const double turn = wrap_pi(heading_of(out.path_m[0] - r.own.position) - r.own.heading_rad);
+  const PolicyRequest r = north_bound({250.0, 250.0}, head_on);
+  const PolicyResult out = planner.command(r);
+  ASSERT_EQ(out.command.kind, VelocityCommand::Kind::kHeading);
+  EXPECT_EQ(out.work, 1u);  // one force term per intruder
+  const std::vector<Vec2> path =
+      command_path(out.command, r.own, r.spec.speed_mps, r.step_s, r.goal_m);
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(path.back(), r.goal_m);
+  EXPECT_GT(path[0].x, 250.0);  // east of north: to the right
+  const double turn = wrap_pi(heading_of(path[0] - r.own.position) - r.own.heading_rad);
   EXPECT_LE(turn, r.spec.max_turn_rate_rad_s * r.step_s + 1e-9);
 }
 

@@ -1,6 +1,6 @@
 // The online decision: the route when no intruder is near, away from a head-on intruder to
-// the right, the utility-fusion rule over several intruders, and planners made by the factory
-// sharing one policy.
+// the right (the command flown as the guidance flies it), the utility-fusion rule over several
+// intruders, its work (value backups), and planners made by the factory sharing one policy.
 #include "planners/mdp/mdp_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -12,22 +12,25 @@
 #include "core/error.hpp"
 #include "mdp_test_support.hpp"
 #include "planners/mdp/policy_file.hpp"
-#include "support/thesis_field.hpp"
+#include "sim/guidance.hpp"
 
 namespace uavca {
 namespace {
 
 using mdp_test::kEast;
-using testing_support::kThesisField;
 
-PlanRequest request_at(Pose own, Vec2 goal, const std::vector<Track>& intruders) {
-  PlanRequest r;
-  r.field = &kThesisField;
+PolicyRequest request_at(Pose own, Vec2 goal, const std::vector<Track>& intruders) {
+  PolicyRequest r;
   r.own = own;
   r.own_velocity_mps = heading_unit(own.heading_rad) * r.spec.speed_mps;
   r.goal_m = goal;
   r.intruders = intruders;
   return r;
+}
+
+// The path the guidance flies for the command.
+std::vector<Vec2> flown(const PolicyResult& out, const PolicyRequest& r) {
+  return command_path(out.command, r.own, r.spec.speed_mps, r.step_s, r.goal_m);
 }
 
 TEST(FuseSafety, SumOrMinPerManoeuvre) {
@@ -62,27 +65,32 @@ TEST(MdpDecide, HeadsForTheGoalWithNoIntruderNear) {
     EXPECT_EQ(d.manoeuvre, MdpManoeuvre::kTowardGoal) << bearing_deg;
     EXPECT_NEAR(d.turn_rad, std::clamp(deg_to_rad(bearing_deg), -max_turn, max_turn), 1e-9);
   }
-  // Within one step's turn the plan is the goal itself.
+  // Within one step's turn the command is straight at the goal.
   MdpPlanner planner(p, std::make_shared<const Policy>(mdp_test::default_policy()));
-  const PlanResult plan = planner.plan(request_at({{250, 250}, kEast}, {400, 260}, {}));
-  EXPECT_EQ(plan.status, PlanStatus::kPlanned);
-  EXPECT_EQ(plan.path_m, (std::vector<Vec2>{{400, 260}}));
+  const PolicyRequest near_goal = request_at({{250, 250}, kEast}, {400, 260}, {});
+  const PolicyResult plan = planner.command(near_goal);
+  EXPECT_EQ(plan.command, VelocityCommand::to_goal());
+  EXPECT_EQ(flown(plan, near_goal), (std::vector<Vec2>{{400, 260}}));
+  EXPECT_EQ(plan.work, 0u);
 }
 
 TEST(MdpDecide, TurnsRightForAHeadOnIntruder) {
   const Policy& policy = mdp_test::default_policy();
   const std::vector<Track> head_on{{{310, 250}, {-5, 0}}};  // 60 m ahead, on the route
-  const PlanRequest r = request_at({{250, 250}, kEast}, {450, 250}, head_on);
+  const PolicyRequest r = request_at({{250, 250}, kEast}, {450, 250}, head_on);
   const MdpDecision d = mdp_decide(policy, MdpParams{}, r);
   EXPECT_EQ(d.manoeuvre, MdpManoeuvre::kRight);
   EXPECT_NEAR(d.turn_rad, UavSpec{}.max_turn_rate_rad_s, 1e-12);
-  // The plan follows the right turn (south of the eastbound track), then ends at the goal.
+  // The command is the right turn at the full rate for three steps, flown along the arc (south
+  // of the eastbound track), then at the goal.
   MdpPlanner planner(MdpParams{}, std::make_shared<const Policy>(policy));
-  const PlanResult plan = planner.plan(r);
-  ASSERT_GE(plan.path_m.size(), 3u);
-  EXPECT_LT(plan.path_m[plan.path_m.size() - 2].y, 250.0 - 5.0);
-  EXPECT_EQ(plan.path_m.back(), r.goal_m);
-  EXPECT_NEAR(distance(plan.path_m[0], r.own.position), 2.5, 0.01);  // half a step along the arc
+  const PolicyResult plan = planner.command(r);
+  EXPECT_EQ(plan.command, VelocityCommand::turn(r.spec.max_turn_rate_rad_s, 3.0 * r.step_s));
+  const std::vector<Vec2> path = flown(plan, r);
+  ASSERT_GE(path.size(), 3u);
+  EXPECT_LT(path[path.size() - 2].y, 250.0 - 5.0);
+  EXPECT_EQ(path.back(), r.goal_m);
+  EXPECT_NEAR(distance(path[0], r.own.position), 2.5, 0.01);  // half a step along the arc
 }
 
 // The fused score is the rule written out: each intruder's safety value, weighted by its side,
@@ -93,7 +101,7 @@ TEST(MdpDecide, FusesIntrudersByTheDocumentedRule) {
   const std::vector<Track> intruders{{{320, 265}, {-5, 0}},
                                      {{290, 200}, {0, 5}},
                                      {{250, 480}, {0, -5}}};  // the last one is off the grid
-  const PlanRequest r = request_at({{250, 250}, kEast}, {450, 300}, intruders);
+  const PolicyRequest r = request_at({{250, 250}, kEast}, {450, 300}, intruders);
   for (const FusionRule rule : {FusionRule::kSum, FusionRule::kMin}) {
     MdpParams p;
     p.fusion = int(rule);
@@ -154,13 +162,13 @@ TEST(MdpPlanner, FactoryPlannersShareOnePolicyFromTheCache) {
   EXPECT_TRUE(std::filesystem::exists(dir / policy_cache_name(p)));
   const auto a = factory();
   const auto b = factory();
-  const auto* ma = dynamic_cast<const MdpPlanner*>(a.get());
-  const auto* mb = dynamic_cast<const MdpPlanner*>(b.get());
+  const auto* ma = dynamic_cast<const MdpPlanner*>(a.velocity_policy());
+  const auto* mb = dynamic_cast<const MdpPlanner*>(b.velocity_policy());
   ASSERT_TRUE(ma != nullptr && mb != nullptr);
   EXPECT_EQ(ma->policy().get(), mb->policy().get());
   // A second factory reads the same cache.
   const auto direct = make_mdp_factory(p, dir)();
-  EXPECT_EQ(encode_policy(*dynamic_cast<const MdpPlanner&>(*direct).policy()),
+  EXPECT_EQ(encode_policy(*dynamic_cast<const MdpPlanner&>(*direct.velocity_policy()).policy()),
             encode_policy(*ma->policy()));
 }
 
@@ -174,10 +182,10 @@ TEST(MdpPlanner, ThirtyOneIntrudersAreEachWeighed) {
     intruders.push_back(
         {Vec2{250, 250} + heading_unit(a) * (40.0 + 4.0 * i), heading_unit(a + kPi) * 5.0});
   }
-  const PlanRequest r = request_at({{250, 250}, kEast}, {450, 250}, intruders);
-  const PlanResult first = planner.plan(r);
-  EXPECT_EQ(first.nodes_expanded, 31u);
-  EXPECT_EQ(planner.plan(r).path_m, first.path_m);
+  const PolicyRequest r = request_at({{250, 250}, kEast}, {450, 250}, intruders);
+  const PolicyResult first = planner.command(r);
+  EXPECT_EQ(first.work, 31u * 4u);  // a backup for each of the four manoeuvres
+  EXPECT_EQ(planner.command(r).command, first.command);
 }
 
 }  // namespace

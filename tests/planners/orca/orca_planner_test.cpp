@@ -1,6 +1,7 @@
-// The `orca` planner on single decisions: its parameters' table and checks, straight to the
-// goal when nothing constrains it, a flyable reactive plan when something does, the share of
-// the avoidance it takes from cooperative and non-cooperative intruders, and its neighbour cap.
+// The `orca` velocity policy on single decisions: its parameters' table and checks, straight to
+// the goal when nothing constrains it, a flyable heading (flown as the guidance flies it) when
+// something does, the share of the avoidance it takes from cooperative and non-cooperative
+// intruders, and its neighbour cap (its work: one half-plane per neighbour).
 #include "planners/orca/orca_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -11,16 +12,13 @@
 
 #include "core/angle.hpp"
 #include "core/error.hpp"
-#include "support/thesis_field.hpp"
+#include "sim/guidance.hpp"
 
 namespace uavca {
 namespace {
 
-using testing_support::kThesisField;
-
-PlanRequest east_bound(const std::vector<Track>& intruders) {
-  PlanRequest r;
-  r.field = &kThesisField;
+PolicyRequest east_bound(const std::vector<Track>& intruders) {
+  PolicyRequest r;
   r.own = {{250.0, 250.0}, deg_to_rad(90.0)};
   r.own_velocity_mps = {5.0, 0.0};
   r.goal_m = {450.0, 250.0};
@@ -28,8 +26,13 @@ PlanRequest east_bound(const std::vector<Track>& intruders) {
   return r;
 }
 
-double first_turn(const PlanResult& out, const PlanRequest& r) {
-  return wrap_pi(heading_of(out.path_m.front() - r.own.position) - r.own.heading_rad);
+// The path the guidance flies for the command.
+std::vector<Vec2> flown(const PolicyResult& out, const PolicyRequest& r) {
+  return command_path(out.command, r.own, r.spec.speed_mps, r.step_s, r.goal_m);
+}
+
+double first_turn(const PolicyResult& out, const PolicyRequest& r) {
+  return wrap_pi(heading_of(flown(out, r).front() - r.own.position) - r.own.heading_rad);
 }
 
 TEST(OrcaParams, TableNamesEveryParameterWithItsDefault) {
@@ -64,54 +67,58 @@ TEST(OrcaPlanner, RejectsParametersOutOfRange) {
 
 TEST(OrcaPlanner, UnconstrainedGoesStraightToTheGoal) {
   OrcaPlanner planner{OrcaParams{}};
-  const PlanRequest alone = east_bound({});
-  const PlanResult out = planner.plan(alone);
-  EXPECT_EQ(out.status, PlanStatus::kPlanned);
-  EXPECT_EQ(out.path_m, std::vector<Vec2>{alone.goal_m});
+  const PolicyRequest alone = east_bound({});
+  const PolicyResult out = planner.command(alone);
+  EXPECT_EQ(out.command, VelocityCommand::to_goal());
+  EXPECT_EQ(flown(out, alone), std::vector<Vec2>{alone.goal_m});
+  EXPECT_EQ(out.work, 0u);
   // An intruder 60 m north flying alongside constrains nothing.
   const std::vector<Track> alongside{{{250.0, 310.0}, {5.0, 0.0}}};
-  const PlanRequest r = east_bound(alongside);
-  const PlanResult out2 = planner.plan(r);
-  EXPECT_EQ(out2.path_m, std::vector<Vec2>{r.goal_m});
-  EXPECT_EQ(out2.nodes_expanded, 1u);
+  const PolicyRequest r = east_bound(alongside);
+  const PolicyResult out2 = planner.command(r);
+  EXPECT_EQ(flown(out2, r), std::vector<Vec2>{r.goal_m});
+  EXPECT_EQ(out2.work, 1u);
 }
 
 TEST(OrcaPlanner, HeadOnTurnsRightWithAFlyablePlanThatEndsAtTheGoal) {
   OrcaPlanner planner{OrcaParams{}};
   const std::vector<Track> head_on{{{320.0, 250.0}, {-5.0, 0.0}}};
-  const PlanRequest r = east_bound(head_on);
-  const PlanResult out = planner.plan(r);
-  ASSERT_EQ(out.status, PlanStatus::kPlanned);
-  ASSERT_GE(out.path_m.size(), 2u);
-  EXPECT_EQ(out.path_m.back(), r.goal_m);
+  const PolicyRequest r = east_bound(head_on);
+  const PolicyResult out = planner.command(r);
+  ASSERT_EQ(out.command.kind, VelocityCommand::Kind::kHeading);
+  EXPECT_EQ(out.command.hold_s, 3.0 * r.step_s);
+  const std::vector<Vec2> path = flown(out, r);
+  ASSERT_EQ(path.size(), 4u);
+  EXPECT_EQ(path.back(), r.goal_m);
   const double turn = first_turn(out, r);
+  EXPECT_NEAR(wrap_pi(out.command.heading_rad - r.own.heading_rad), turn, 1e-9);
   EXPECT_GT(turn, 0.0);  // clockwise: to the right, south
   EXPECT_LE(turn, r.spec.max_turn_rate_rad_s * r.step_s + 1e-12);
   // The points before the goal lie along one heading, a step's travel apart.
   Vec2 from = r.own.position;
-  for (std::size_t k = 0; k + 1 < out.path_m.size(); ++k) {
-    EXPECT_NEAR(distance(from, out.path_m[k]), r.spec.speed_mps * r.step_s, 1e-9);
-    EXPECT_NEAR(wrap_pi(heading_of(out.path_m[k] - from) - r.own.heading_rad), turn, 1e-9);
-    from = out.path_m[k];
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    EXPECT_NEAR(distance(from, path[k]), r.spec.speed_mps * r.step_s, 1e-9);
+    EXPECT_NEAR(wrap_pi(heading_of(path[k] - from) - r.own.heading_rad), turn, 1e-9);
+    from = path[k];
   }
 }
 
 TEST(OrcaPlanner, NonCooperativeIntruderLeavesTheWholeAvoidanceToOwn) {
   const std::vector<Track> head_on{{{320.0, 250.0}, {-5.0, 0.0}}};
   OrcaPlanner planner{OrcaParams{}};
-  PlanRequest r = east_bound(head_on);
+  PolicyRequest r = east_bound(head_on);
   const std::vector<Intent> cooperative(1);
   r.intruder_intents = cooperative;
-  const PlanResult shared = planner.plan(r);
+  const PolicyResult shared = planner.command(r);
   const double half = planner.last_half_planes().at(0).violation_mps(r.own_velocity_mps);
   // No intents at all: every intruder counts as cooperative.
   r.intruder_intents = {};
-  (void)planner.plan(r);
+  (void)planner.command(r);
   EXPECT_NEAR(planner.last_half_planes().at(0).violation_mps(r.own_velocity_mps), half, 1e-12);
   std::vector<Intent> silent(1);
   silent[0].is_cooperative = false;
   r.intruder_intents = silent;
-  const PlanResult alone = planner.plan(r);
+  const PolicyResult alone = planner.command(r);
   const double whole = planner.last_half_planes().at(0).violation_mps(r.own_velocity_mps);
   EXPECT_GT(half, 0.0);
   EXPECT_NEAR(whole, 2.0 * half, 1e-9);
@@ -125,13 +132,13 @@ TEST(OrcaPlanner, ConsidersOnlyTheNearestNeighboursWithinRange) {
   OrcaParams params;
   params.max_neighbors = 5;
   OrcaPlanner planner{params};
-  const PlanRequest r = east_bound(crowd);
-  const PlanResult out = planner.plan(r);
-  EXPECT_EQ(out.nodes_expanded, 5u);
+  const PolicyRequest r = east_bound(crowd);
+  const PolicyResult out = planner.command(r);
+  EXPECT_EQ(out.work, 5u);
   EXPECT_EQ(planner.last_half_planes().size(), 5u);
   params.neighbor_distance_m = 55.0;  // (250, 300) to (270, 300) only: 50, 51, 54 m
   OrcaPlanner near{params};
-  EXPECT_EQ(near.plan(r).nodes_expanded, 3u);
+  EXPECT_EQ(near.command(r).work, 3u);
 }
 
 TEST(OrcaPlanner, SameRequestSamePlanOnAReusedInstance) {
@@ -140,13 +147,13 @@ TEST(OrcaPlanner, SameRequestSamePlanOnAReusedInstance) {
     crowd.push_back({{200.0 + 7.0 * (i % 8), 220.0 + 13.0 * (i / 8)}, {double(i % 3) - 1.0, -3.0}});
   }
   OrcaPlanner reused{OrcaParams{}};
-  const PlanRequest r = east_bound(crowd);
-  const PlanResult first = reused.plan(r);
-  (void)reused.plan(east_bound({}));
-  const PlanResult again = reused.plan(r);
+  const PolicyRequest r = east_bound(crowd);
+  const PolicyResult first = reused.command(r);
+  (void)reused.command(east_bound({}));
+  const PolicyResult again = reused.command(r);
   OrcaPlanner fresh{OrcaParams{}};
-  EXPECT_EQ(first.path_m, again.path_m);
-  EXPECT_EQ(first.path_m, fresh.plan(r).path_m);
+  EXPECT_EQ(first.command, again.command);
+  EXPECT_EQ(first.command, fresh.command(r).command);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The `pca` planner: the own's share (half against a cooperative intruder, all of it against a
 // non-cooperative one), several conflicts summed, the flyable projection (constant speed, one
 // step's turn at most, over fixed seeds), the return to the route once no conflict is left
-// (only as far as keeps the separation), and its parameters' ranges.
+// (only as far as keeps the separation), its work (closest approaches computed), and its
+// parameters' ranges. The heading it commands is checked as the guidance flies it.
 #include "planners/pca/pca_planner.hpp"
 
 #include <gtest/gtest.h>
@@ -15,17 +16,15 @@
 #include "core/rng.hpp"
 #include "planners/pca/flyable_command.hpp"
 #include "planners/pca/miss_vector_resolution.hpp"
-#include "support/thesis_field.hpp"
+#include "sim/guidance.hpp"
 
 namespace uavca {
 namespace {
 
-using testing_support::kThesisField;
 constexpr double kEast = 0.5 * kPi;
 
-PlanRequest east_bound(const std::vector<Track>& intruders, Vec2 goal = {450.0, 250.0}) {
-  PlanRequest r;
-  r.field = &kThesisField;
+PolicyRequest east_bound(const std::vector<Track>& intruders, Vec2 goal = {450.0, 250.0}) {
+  PolicyRequest r;
   r.own = {{250.0, 250.0}, kEast};
   r.own_velocity_mps = {5.0, 0.0};
   r.goal_m = goal;
@@ -33,9 +32,14 @@ PlanRequest east_bound(const std::vector<Track>& intruders, Vec2 goal = {450.0, 
   return r;
 }
 
-// The signed turn from the UAV's heading to the plan's first leg.
-double planned_turn(const PlanRequest& r, const PlanResult& out) {
-  return wrap_pi(heading_of(out.path_m.front() - r.own.position) - r.own.heading_rad);
+// The path the guidance flies for the command.
+std::vector<Vec2> flown(const PolicyResult& out, const PolicyRequest& r) {
+  return command_path(out.command, r.own, r.spec.speed_mps, r.step_s, r.goal_m);
+}
+
+// The signed turn from the UAV's heading to the flown path's first leg.
+double planned_turn(const PolicyRequest& r, const PolicyResult& out) {
+  return wrap_pi(heading_of(flown(out, r).front() - r.own.position) - r.own.heading_rad);
 }
 
 Intent cooperative_intent() { return Intent{}; }
@@ -48,7 +52,7 @@ Intent non_cooperative_intent() {
 TEST(PcaShare, HalfForACooperativeIntruderAllForANonCooperativeOne) {
   // Head-on, 10 m either side of the line, meeting in 7 s.
   const std::vector<Track> two{{{320.0, 260.0}, {-5.0, 0.0}}, {{320.0, 240.0}, {-5.0, 0.0}}};
-  PlanRequest r = east_bound(two);
+  PolicyRequest r = east_bound(two);
   const PcaParams params;
   // No intents shared (unit tests, or a simulator that shares none): all cooperative.
   EXPECT_EQ(own_share(r, 0, params), params.cooperative_share);
@@ -60,10 +64,10 @@ TEST(PcaShare, HalfForACooperativeIntruderAllForANonCooperativeOne) {
 
   // Against one non-cooperative intruder the own flies twice the cooperative change.
   const std::vector<Track> one{two[0]};
-  PlanRequest coop = east_bound(one);
+  PolicyRequest coop = east_bound(one);
   const std::vector<Intent> coop_intent{cooperative_intent()};
   coop.intruder_intents = coop_intent;
-  PlanRequest rogue = east_bound(one);
+  PolicyRequest rogue = east_bound(one);
   const std::vector<Intent> rogue_intent{non_cooperative_intent()};
   rogue.intruder_intents = rogue_intent;
   const Vec2 half = combined_resolution(coop, params).change_mps;
@@ -80,9 +84,9 @@ TEST(PcaShare, ANonCooperativeIntruderIsResolvedTwiceAsEarly) {
   // Head-on, 5 m off the line, meeting in 12 s: beyond the 8 s lookahead, within 16 s.
   const std::vector<Track> one{{{370.0, 255.0}, {-5.0, 0.0}}};
   const PcaParams params;
-  PlanRequest coop = east_bound(one);
+  PolicyRequest coop = east_bound(one);
   EXPECT_EQ(combined_resolution(coop, params).conflicts, 0u);
-  PlanRequest rogue = east_bound(one);
+  PolicyRequest rogue = east_bound(one);
   const std::vector<Intent> rogue_intent{non_cooperative_intent()};
   rogue.intruder_intents = rogue_intent;
   EXPECT_EQ(combined_resolution(rogue, params).conflicts, 1u);
@@ -97,7 +101,7 @@ TEST(PcaCombination, ConflictsAreSummedAndTheOthersIgnored) {
       {{150.0, 250.0}, {-5.0, 0.0}},  // behind, diverging: none
       {{450.0, 400.0}, {-5.0, 0.0}},  // head-on 150 m north: none
   };
-  const PlanRequest r = east_bound(intruders);
+  const PolicyRequest r = east_bound(intruders);
   const PcaParams params;
   const PcaResolution sum = combined_resolution(r, params);
   EXPECT_EQ(sum.conflicts, 2u);
@@ -116,7 +120,7 @@ TEST(PcaCombination, ConflictsAreSummedAndTheOthersIgnored) {
 TEST(PcaCombination, TwoConflictsOnOneSideAreBothResolvedBySummingAlone) {
   // Two head-on intruders north of the line, meeting in 7 and 8 s: their changes add.
   const std::vector<Track> intruders{{{320.0, 252.0}, {-5.0, 0.0}}, {{330.0, 262.0}, {-5.0, 0.0}}};
-  PlanRequest r = east_bound(intruders);
+  PolicyRequest r = east_bound(intruders);
   const std::vector<Intent> rogues{non_cooperative_intent(), non_cooperative_intent()};
   r.intruder_intents = rogues;
   const PcaParams params;
@@ -131,15 +135,17 @@ TEST(PcaCombination, TwoConflictsOnOneSideAreBothResolvedBySummingAlone) {
 TEST(PcaPlanner, HeadOnOnTheLineTurnsRightAsFarAsItCan) {
   const std::vector<Track> head_on{{{320.0, 250.0}, {-5.0, 0.0}}};
   PcaPlanner planner{PcaParams{}};
-  const PlanRequest r = east_bound(head_on);
-  const PlanResult out = planner.plan(r);
-  ASSERT_EQ(out.status, PlanStatus::kPlanned);
-  ASSERT_EQ(out.path_m.size(), 4u);
-  EXPECT_EQ(out.path_m.back(), r.goal_m);
+  const PolicyRequest r = east_bound(head_on);
+  const PolicyResult out = planner.command(r);
+  ASSERT_EQ(out.command.kind, VelocityCommand::Kind::kHeading);
+  EXPECT_EQ(out.command.hold_s, 3.0 * r.step_s);
+  const std::vector<Vec2> path = flown(out, r);
+  ASSERT_EQ(path.size(), 4u);
+  EXPECT_EQ(path.back(), r.goal_m);
   const double turn = planned_turn(r, out);
   EXPECT_GT(turn, 0.0);  // clockwise: to the right, south of east
   EXPECT_LE(turn, r.spec.max_turn_rate_rad_s * r.step_s + 1e-9);
-  EXPECT_EQ(out.nodes_expanded, 1u);
+  EXPECT_EQ(out.work, 1u);
 }
 
 TEST(PcaPlanner, TheRoundAboutOfARingAllTurnRight) {
@@ -152,10 +158,10 @@ TEST(PcaPlanner, TheRoundAboutOfARingAllTurnRight) {
     const Vec2 out{std::cos(angle), std::sin(angle)};
     ring.push_back({centre + out * 40.0, out * -5.0});
   }
-  PlanRequest r = east_bound(ring);
+  PolicyRequest r = east_bound(ring);
   r.own.position = centre - Vec2{40.0, 0.0};
   PcaPlanner planner{PcaParams{}};
-  const PlanResult out = planner.plan(r);
+  const PolicyResult out = planner.command(r);
   EXPECT_GT(planned_turn(r, out), 0.0);
 }
 
@@ -171,20 +177,21 @@ TEST(PcaPlanner, PlansAreFlyableOverSeeds) {
       const Vec2 p{rng.uniform(80.0, 420.0), rng.uniform(80.0, 420.0)};
       intruders.push_back({p, heading_unit(rng.uniform(0.0, 2.0 * kPi)) * 5.0});
     }
-    PlanRequest r = east_bound(intruders, {rng.uniform(0.0, 500.0), rng.uniform(0.0, 500.0)});
+    PolicyRequest r = east_bound(intruders, {rng.uniform(0.0, 500.0), rng.uniform(0.0, 500.0)});
     r.own.heading_rad = rng.uniform(0.0, 2.0 * kPi);
     r.own_velocity_mps = heading_unit(r.own.heading_rad) * r.spec.speed_mps;
-    const PlanResult out = planner.plan(r);
-    ASSERT_EQ(out.status, PlanStatus::kPlanned) << "seed " << seed;
-    ASSERT_EQ(out.path_m.size(), 4u);
-    EXPECT_EQ(out.path_m.back(), r.goal_m);
-    EXPECT_NEAR(distance(out.path_m[0], r.own.position), r.spec.speed_mps * r.step_s, 1e-9)
+    const PolicyResult out = planner.command(r);
+    ASSERT_EQ(out.command.kind, VelocityCommand::Kind::kHeading) << "seed " << seed;
+    const std::vector<Vec2> path = flown(out, r);
+    ASSERT_EQ(path.size(), 4u);
+    EXPECT_EQ(path.back(), r.goal_m);
+    EXPECT_NEAR(distance(path[0], r.own.position), r.spec.speed_mps * r.step_s, 1e-9)
         << "seed " << seed;
     EXPECT_LE(std::abs(planned_turn(r, out)), r.spec.max_turn_rate_rad_s * r.step_s + 1e-9)
         << "seed " << seed;
     // The first three points lie on one heading.
-    const double h0 = heading_of(out.path_m[0] - r.own.position);
-    EXPECT_NEAR(wrap_pi(heading_of(out.path_m[2] - out.path_m[1]) - h0), 0.0, 1e-9);
+    const double h0 = heading_of(path[0] - r.own.position);
+    EXPECT_NEAR(wrap_pi(heading_of(path[2] - path[1]) - h0), 0.0, 1e-9);
   }
 }
 
@@ -200,35 +207,35 @@ TEST(PcaFlyable, TurnIsBoundedAndStraightBackIsTurnedIntoOnTheRight) {
 TEST(PcaReturn, WithNoConflictItFliesBackTowardTheGoal) {
   PcaPlanner planner{PcaParams{}};
   // No intruder, goal ahead: straight on.
-  const PlanRequest ahead = east_bound({});
-  const PlanResult out = planner.plan(ahead);
-  EXPECT_NEAR(out.path_m[0].x, 255.0, 1e-9);
-  EXPECT_NEAR(out.path_m[0].y, 250.0, 1e-9);
+  const PolicyRequest ahead = east_bound({});
+  const std::vector<Vec2> path = flown(planner.command(ahead), ahead);
+  EXPECT_NEAR(path[0].x, 255.0, 1e-9);
+  EXPECT_NEAR(path[0].y, 250.0, 1e-9);
   // Goal to the north (after an avoidance took the UAV east): a full step's turn left.
-  const PlanRequest north = east_bound({}, {250.0, 450.0});
-  EXPECT_NEAR(planned_turn(north, planner.plan(north)), -north.spec.max_turn_rate_rad_s, 1e-9);
+  const PolicyRequest north = east_bound({}, {250.0, 450.0});
+  EXPECT_NEAR(planned_turn(north, planner.command(north)), -north.spec.max_turn_rate_rad_s, 1e-9);
   // An intruder missed by more than the separation does not hold the UAV back.
   const std::vector<Track> passing{{{450.0, 350.0}, {-5.0, 0.0}}};
-  const PlanRequest clear = east_bound(passing, {250.0, 100.0});
-  EXPECT_NEAR(planned_turn(clear, planner.plan(clear)), clear.spec.max_turn_rate_rad_s, 1e-9);
+  const PolicyRequest clear = east_bound(passing, {250.0, 100.0});
+  EXPECT_NEAR(planned_turn(clear, planner.command(clear)), clear.spec.max_turn_rate_rad_s, 1e-9);
 }
 
 TEST(PcaReturn, OnlyAsFarAsKeepsTheSeparation) {
   // Heading east the intruder, flying south, is missed by 49.5 m in 7 s; turning a full step toward
   // the goal in the north would bring the miss to 39 m, inside the separation.
   const std::vector<Track> south_bound{{{250.0, 320.0}, {0.0, -5.0}}};
-  const PlanRequest r = east_bound(south_bound, {250.0, 450.0});
+  const PolicyRequest r = east_bound(south_bound, {250.0, 450.0});
   const PcaParams params;
   const double max_turn = r.spec.max_turn_rate_rad_s * r.step_s;
   ASSERT_TRUE(keeps_separation(r, params, kEast));
   ASSERT_FALSE(keeps_separation(r, params, kEast - max_turn));
   PcaPlanner planner{params};
-  const PlanResult out = planner.plan(r);
+  const PolicyResult out = planner.command(r);
   const double turn = planned_turn(r, out);
   EXPECT_LT(turn, 0.0);  // some of the way back
   EXPECT_GT(turn, -max_turn);
   EXPECT_TRUE(keeps_separation(r, params, r.own.heading_rad + turn));
-  EXPECT_EQ(out.nodes_expanded, 7u);  // one resolution, the full turn and five halvings
+  EXPECT_EQ(out.work, 7u);  // one resolution, the full turn and five halvings
 }
 
 TEST(PcaParams, OutOfRangeValuesAreRejected) {
