@@ -61,6 +61,9 @@ namespace {
 std::optional<double> optional_of(const json& v) {
   return v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
 }
+std::optional<std::int64_t> optional_integer_of(const json& v) {
+  return v.is_null() ? std::nullopt : std::optional<std::int64_t>(v.get<std::int64_t>());
+}
 
 }  // namespace
 
@@ -89,7 +92,12 @@ RunMetrics metrics_from_json(const json& j) {
     m.plan_time_ms_p50 = j.at("plan_time_ms_p50").get<double>();
     m.plan_time_ms_p99 = j.at("plan_time_ms_p99").get<double>();
     m.plan_time_ms_max = j.at("plan_time_ms_max").get<double>();
-    m.nodes_expanded = j.at("nodes_expanded").get<std::int64_t>();
+    m.nodes_expanded = optional_integer_of(j.at("nodes_expanded"));
+    // Results of before velocity policies counted their own work have neither key.
+    m.policy_work = optional_integer_of(j.value("policy_work", json()));
+    m.policy_work_unit = j.value("policy_work_unit", json()).is_null()
+                             ? std::string()
+                             : j.at("policy_work_unit").get<std::string>();
     m.fallbacks = j.at("fallbacks").get<std::int64_t>();
     m.boundary_clamps = j.at("boundary_clamps").get<std::int64_t>();
     for (const auto& c : j.at("crash_events")) {

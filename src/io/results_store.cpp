@@ -276,6 +276,14 @@ ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") 
     exec("PRAGMA journal_mode=WAL;");
     exec("PRAGMA synchronous=NORMAL;");
     exec(schema_sql().c_str());
+    // Stores from before velocity policies counted their own work hold, in nodes_expanded,
+    // counts of other things for them: not added to, so that no column mixes the two.
+    if (!Statement(db_, "SELECT 1 FROM pragma_table_info('runs') WHERE name='policy_work'")
+             .step()) {
+      throw InputError("'" + path_.string() +
+                       "' is a results store from before the policy_work column (its velocity "
+                       "policies' nodes_expanded counts other things); use another folder");
+    }
     // Stores from before non-cooperative UAVs had every UAV cooperative: the column is added
     // with that default, so they resume and merge as they were.
     if (!Statement(db_, "SELECT 1 FROM pragma_table_info('uavs') WHERE name='cooperative'")

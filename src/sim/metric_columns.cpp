@@ -41,6 +41,13 @@ ColumnValue boolean(bool v) { return std::int64_t(v ? 1 : 0); }
 // A real, or nothing for an infinite one (the least separation with one UAV).
 ColumnValue real(double v) { return std::isfinite(v) ? ColumnValue(v) : ColumnValue(); }
 ColumnValue optional(const std::optional<double>& v) { return v ? ColumnValue(*v) : ColumnValue(); }
+ColumnValue optional_integer(const std::optional<std::int64_t>& v) {
+  return v ? ColumnValue(*v) : ColumnValue();
+}
+// A text, or nothing for an empty one.
+ColumnValue text_or_null(const std::string& v) {
+  return v.empty() ? ColumnValue() : ColumnValue(v);
+}
 
 constexpr auto kInt = ColumnType::kInteger;
 constexpr auto kReal = ColumnType::kReal;
@@ -89,8 +96,19 @@ std::span<const RunColumn> run_metric_columns() {
        [](const M& m) { return real(m.plan_time_ms_p99); }, "plan_time_ms_p99"},
       {"plan_time_ms_max", "ms", kReal, false, "wall time of one planner call, largest",
        [](const M& m) { return real(m.plan_time_ms_max); }, "plan_time_ms_max"},
-      {"nodes_expanded", "nodes", kInt, true, "search nodes expanded, summed",
-       [](const M& m) { return integer(m.nodes_expanded); }, "nodes_expanded"},
+      {"nodes_expanded", "nodes", kInt, true,
+       "search nodes expanded, summed; null for a velocity policy, which does not search",
+       [](const M& m) { return optional_integer(m.nodes_expanded); }, "nodes_expanded"},
+      {"policy_work", "per policy_work_unit", kInt, true,
+       "what a velocity policy counted to decide, summed, in its policy_work_unit; null for a "
+       "path planner",
+       [](const M& m) { return optional_integer(m.policy_work); }, "policy_work"},
+      {"policy_work_unit", "", kText, true,
+       "what policy_work counts: `half-planes` (orca: one per neighbour), `force terms` (apf, "
+       "force-field: one per intruder), `closest approaches` (pca: one per intruder and heading "
+       "tried), `value backups` (mdp: one per intruder on its grid and manoeuvre); null for a "
+       "path planner",
+       [](const M& m) { return text_or_null(m.policy_work_unit); }, "policy_work_unit"},
       {"fallbacks", "calls", kInt, true, "planner calls that ran out of budget or found no path",
        [](const M& m) { return integer(m.fallbacks); }, "fallbacks"},
       {"boundary_clamps", "ticks", kInt, true, "ticks on which a UAV was held at the field's edge",

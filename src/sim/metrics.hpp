@@ -66,7 +66,13 @@ struct RunMetrics {
   double plan_time_ms_p50 = 0.0;
   double plan_time_ms_p99 = 0.0;
   double plan_time_ms_max = 0.0;
-  std::int64_t nodes_expanded = 0;
+  // Search nodes expanded, summed: a path planner's work; none for a velocity policy, which
+  // does not search.
+  std::optional<std::int64_t> nodes_expanded = 0;
+  // What a velocity policy counted to decide (PolicyResult::work), summed, and what that is
+  // (its work unit: "half-planes", ...); none, and empty, for a path planner.
+  std::optional<std::int64_t> policy_work;
+  std::string policy_work_unit;
   std::int64_t fallbacks = 0;
   // Ticks on which a UAV would have left the field and was held at its edge (expected 0 for
   // generated scenarios; a hand-written start at the edge pointing out can cause it).

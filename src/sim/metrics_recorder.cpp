@@ -17,13 +17,24 @@ MetricsRecorder::MetricsRecorder(std::string planner, CrashRule rule, std::size_
   }
 }
 
+void MetricsRecorder::counts_policy_work(std::string work_unit) {
+  metrics_.nodes_expanded.reset();
+  metrics_.policy_work = 0;
+  metrics_.policy_work_unit = std::move(work_unit);
+}
+
 void MetricsRecorder::plan(double now_s, std::size_t uav, UavOutcome& outcome,
                            const PlanResult& result, std::optional<std::size_t> policy_work,
                            double elapsed_ms) {
   plan_times_ms_.push_back(elapsed_ms);
   ++metrics_.planner_calls;
   ++outcome.planner_calls;
-  metrics_.nodes_expanded += std::int64_t(policy_work.value_or(result.nodes_expanded));
+  if (policy_work) {
+    metrics_.policy_work = metrics_.policy_work.value_or(0) + std::int64_t(*policy_work);
+  } else {
+    metrics_.nodes_expanded =
+        metrics_.nodes_expanded.value_or(0) + std::int64_t(result.nodes_expanded);
+  }
   if (trace_) trace_->calls.push_back({now_s, uav, result.status});
   if (is_fallback(result.status)) {
     ++metrics_.fallbacks;

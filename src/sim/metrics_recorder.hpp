@@ -16,9 +16,11 @@ class MetricsRecorder {
  public:
   MetricsRecorder(std::string planner, CrashRule rule, std::size_t uavs, bool trace, double tick_s);
 
+  // The run's planner is a velocity policy whose work is counted in `work_unit`: the run counts
+  // policy work instead of search nodes.
+  void counts_policy_work(std::string work_unit);
   // A planner's answer for UAV `uav` at `now_s`, `elapsed_ms` after it was asked, and, for a
-  // velocity policy, its work (a path planner's is result.nodes_expanded), counted among the
-  // nodes expanded as it was before the policies had a front of their own.
+  // velocity policy, its work (a path planner's is result.nodes_expanded).
   void plan(double now_s, std::size_t uav, UavOutcome& outcome, const PlanResult& result,
             std::optional<std::size_t> policy_work, double elapsed_ms);
   // A plan handed to the UAV's autopilot, from where it was (for the trace).

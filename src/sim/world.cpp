@@ -90,6 +90,11 @@ World::World(Scenario scenario, Preset preset, const PlannerFactory& make_planne
     f.outcome.straight_length_m = m.straight_length_m();
     flights_.push_back(std::move(f));
   }
+  if (!flights_.empty()) {
+    if (const VelocityPolicy* policy = flights_.front().planner.velocity_policy()) {
+      recorder_.counts_policy_work(std::string(policy->work_unit()));
+    }
+  }
   record_samples(0.0);
 }
 
