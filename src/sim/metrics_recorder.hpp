@@ -16,9 +16,13 @@ class MetricsRecorder {
  public:
   MetricsRecorder(std::string planner, CrashRule rule, std::size_t uavs, bool trace, double tick_s);
 
-  // A planner's answer for UAV `uav` at `now_s`, `elapsed_ms` after it was asked.
+  // The run's planner is a velocity policy whose work is counted in `work_unit`: the run counts
+  // policy work instead of search nodes.
+  void counts_policy_work(std::string work_unit);
+  // A planner's answer for UAV `uav` at `now_s`, `elapsed_ms` after it was asked, and, for a
+  // velocity policy, its work (a path planner's is result.nodes_expanded).
   void plan(double now_s, std::size_t uav, UavOutcome& outcome, const PlanResult& result,
-            double elapsed_ms);
+            std::optional<std::size_t> policy_work, double elapsed_ms);
   // A plan handed to the UAV's autopilot, from where it was (for the trace).
   void plan_flown(double now_s, std::size_t uav, PlanStatus status, std::vector<Vec2> path_m,
                   CellsByStep dangerous_cells_by_step);
