@@ -121,10 +121,12 @@ std::optional<SampledApproach> closest_sampled_approach(const Trace& trace) {
   }
   if (!best) return std::nullopt;
   const auto [d, i, j, k] = *best;
-  // Each UAV's position at tick k, found again now that the cursors have moved on.
+  // Each UAV's position at tick k, found again now that the cursors have moved on. (A lambda
+  // may not capture a structured binding before C++20's P1091, which clang 14 lacks.)
+  const auto tick = k;
   const auto at = [&](std::size_t u) {
     return std::find_if(tracks[u].begin(), tracks[u].end(),
-                        [&](const AtTick& s) { return s.tick == k; })
+                        [tick](const AtTick& s) { return s.tick == tick; })
         ->position_m;
   };
   const Vec2 pi = at(i), pj = at(j);
