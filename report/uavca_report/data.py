@@ -47,13 +47,8 @@ class Column:
         self.name, self.kind, self.nullable = name, kind, nullable
 
 
-def read_schema(d):
-    """{table: [Column, ...]} from DIR/columns.json, for the tables `runs` and `uavs`."""
-    path = os.path.join(d, COLUMNS_FILE)
-    if not os.path.isfile(path):
-        raise InputError(f"{path}: no such file. It gives the columns of runs.csv and uavs.csv; "
-                         "`uavca study`, `uavca merge` and `uavca report DIR` (from DIR/results.sqlite) "
-                         "write it")
+def read_json_object(path):
+    """The JSON object in `path`; InputError naming the file when it is not one."""
     try:
         with open(path, encoding="utf-8") as f:
             doc = json.load(f)
@@ -61,6 +56,17 @@ def read_schema(d):
         raise InputError(f"{path}: not valid JSON ({e})") from None
     if not isinstance(doc, dict):
         raise InputError(f"{path}: the top level must be an object")
+    return doc
+
+
+def read_schema(d):
+    """{table: [Column, ...]} from DIR/columns.json, for the tables `runs` and `uavs`."""
+    path = os.path.join(d, COLUMNS_FILE)
+    if not os.path.isfile(path):
+        raise InputError(f"{path}: no such file. It gives the columns of runs.csv and uavs.csv; "
+                         "`uavca study`, `uavca merge` and `uavca report DIR` (from DIR/results.sqlite) "
+                         "write it")
+    doc = read_json_object(path)
     schema = {}
     for table in READS:
         entries = doc.get(table)
@@ -285,13 +291,7 @@ class Study:
         if not os.path.exists(path):
             self.warnings.append("study.json is missing: the configuration below is inferred from the runs.")
             return {}
-        try:
-            with open(path, encoding="utf-8") as f:
-                s = json.load(f)
-        except (OSError, ValueError) as e:
-            raise InputError(f"{path}: not valid JSON ({e})") from None
-        if not isinstance(s, dict):
-            raise InputError(f"{path}: the top level must be an object")
+        s = read_json_object(path)
         for key in ("planners", "uavs", "fields"):
             if key in s and not isinstance(s[key], list):
                 raise InputError(f"{path}: `{key}` must be a list")

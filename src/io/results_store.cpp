@@ -277,29 +277,13 @@ ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") 
     exec("PRAGMA synchronous=NORMAL;");
     exec(schema_sql().c_str());
     // Stores from before velocity policies counted their own work hold, in nodes_expanded,
-    // counts of other things for them: not added to, so that no column mixes the two.
+    // counts of other things for them: not added to, so that no column mixes the two. (Every
+    // store older still is older than that, so the column migrations before it went with it.)
     if (!Statement(db_, "SELECT 1 FROM pragma_table_info('runs') WHERE name='policy_work'")
              .step()) {
       throw InputError("'" + path_.string() +
                        "' is a results store from before the policy_work column (its velocity "
                        "policies' nodes_expanded counts other things); use another folder");
-    }
-    // Stores from before non-cooperative UAVs had every UAV cooperative: the column is added
-    // with that default, so they resume and merge as they were.
-    if (!Statement(db_, "SELECT 1 FROM pragma_table_info('uavs') WHERE name='cooperative'")
-             .step()) {
-      exec("ALTER TABLE uavs ADD COLUMN cooperative INTEGER NOT NULL DEFAULT 1;");
-    }
-    // Likewise stores from before studies over course files: every run was of the seeded grid.
-    if (!Statement(db_, "SELECT 1 FROM pragma_table_info('runs') WHERE name='course'").step()) {
-      exec("ALTER TABLE runs ADD COLUMN course TEXT NOT NULL DEFAULT '';");
-    }
-    // And from before the waypoints' miss distances were recorded: unknown for those runs.
-    if (!Statement(db_, "SELECT 1 FROM pragma_table_info('uavs') WHERE name='waypoint_misses_m'")
-             .step()) {
-      exec(
-          "ALTER TABLE uavs ADD COLUMN waypoint_miss_max_m REAL;"
-          "ALTER TABLE uavs ADD COLUMN waypoint_misses_m TEXT;");
     }
     Statement get(db_, "SELECT value FROM meta WHERE key='format'");
     if (get.step()) {

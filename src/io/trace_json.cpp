@@ -96,6 +96,7 @@ std::optional<SampledApproach> closest_sampled_approach(const Trace& trace) {
   // that distance always is (|dx| <= hypot(dx, dy)); the slack covers hypot's last bit.
   constexpr double kSlack_m = 1e-9;
   std::optional<std::tuple<double, std::size_t, std::size_t, long long>> best;
+  Vec2 best_i, best_j;  // the best pair's positions
   std::vector<std::size_t> cursor(tracks.size(), 0);
   std::vector<std::pair<Vec2, std::size_t>> present;
   for (long long k = first; k <= last; ++k) {
@@ -115,23 +116,21 @@ std::optional<SampledApproach> closest_sampled_approach(const Trace& trace) {
         const Vec2 pi = tracks[i][cursor[i]].position_m;
         const Vec2 pj = tracks[j][cursor[j]].position_m;
         const auto candidate = std::tuple{std::hypot(pj.x - pi.x, pj.y - pi.y), i, j, k};
-        if (!best || candidate < *best) best = candidate;
+        if (!best || candidate < *best) {
+          best = candidate;
+          best_i = pi;
+          best_j = pj;
+        }
       }
     }
   }
   if (!best) return std::nullopt;
   const auto [d, i, j, k] = *best;
-  // Each UAV's position at tick k, found again now that the cursors have moved on. (A lambda
-  // may not capture a structured binding before C++20's P1091, which clang 14 lacks.)
-  const auto tick = k;
-  const auto at = [&](std::size_t u) {
-    return std::find_if(tracks[u].begin(), tracks[u].end(),
-                        [tick](const AtTick& s) { return s.tick == tick; })
-        ->position_m;
-  };
-  const Vec2 pi = at(i), pj = at(j);
-  return SampledApproach{
-      i, j, double(k) * trace.tick_s, d, {(pi.x + pj.x) / 2.0, (pi.y + pj.y) / 2.0}};
+  return SampledApproach{i,
+                         j,
+                         double(k) * trace.tick_s,
+                         d,
+                         {(best_i.x + best_j.x) / 2.0, (best_i.y + best_j.y) / 2.0}};
 }
 
 std::string trace_to_json(const Scenario& scenario, const Preset& preset, const RunMetrics& metrics,
