@@ -24,6 +24,13 @@ nlohmann::json params_json(const std::vector<ParamInfo>& params) {
   return list;
 }
 
+// {"alpha": "astar.alpha", ...}: each alias and the name it stands for.
+nlohmann::json alias_json(const std::vector<std::pair<std::string, std::string>>& aliases) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [alias, name] : aliases) out[alias] = name;
+  return out;
+}
+
 void print_params(const std::vector<ParamInfo>& params) {
   for (const auto& p : params) {
     std::printf("    %-24s %-10s %-8s %-18s %s\n", p.name.c_str(), p.value.c_str(), p.unit.c_str(),
@@ -44,7 +51,8 @@ int run_planners(bool json) {
            {"work_unit", e.work_unit.empty() ? nlohmann::json() : nlohmann::json(e.work_unit)},
            {"plans_independently", e.plans_independently},
            {"colour", e.colour},
-           {"params", params_json(e.params)}});
+           {"params", params_json(e.params)},
+           {"aliases", alias_json(e.aliases)}});
     }
     std::cout << list.dump(2) << "\n";
     return 0;
@@ -61,6 +69,12 @@ int run_planners(bool json) {
       std::printf("    %-24s %-10s %-8s %-18s %s\n", "parameter", "default", "unit", "range",
                   "meaning");
       print_params(e.params);
+    }
+    if (!e.aliases.empty()) {
+      std::printf(
+          "    (its keys also answer to their bare names, as earlier versions spelt them: "
+          "%s for %s)\n",
+          e.aliases.front().first.c_str(), e.aliases.front().second.c_str());
     }
     std::printf("\n");
   }

@@ -150,7 +150,7 @@ int run_study_command(StudyOptions& o) {
 
   // Rank 0 (the only rank without MPI) owns the store and decides what is left to run.
   StudyRanks ranks;
-  const std::string settings = study_settings_json(spec, preset, planner_overrides);
+  std::string settings = study_settings_json(spec, preset, planner_overrides);
   std::optional<ResultsStore> store;
   StudyPlan plan;
   bool ok = true;
@@ -158,6 +158,7 @@ int run_study_command(StudyOptions& o) {
   if (ranks.coordinator()) {
     try {
       store.emplace(o.out);
+      settings = settings_for_store(settings, store->settings(), canonical_planner_key);
       plan = plan_study(spec, shard, settings, *store);
     } catch (const InputError& e) {
       ok = false;

@@ -15,18 +15,30 @@ void RunOptions::add_to(CLI::App& command) {
   command.add_option("--preset", preset, "parameter preset (thesis)")->capture_default_str();
   command.add_option("--set", sets,
                      "override a parameter: --set key=value (repeatable); "
-                     "`uavca params` and `uavca planners` list them");
+                     "`uavca params` and `uavca planners` list them (the A* planners' keys are "
+                     "astar.*; their bare names, as in astar.alpha's alpha, still work)");
 }
 
 Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const {
   Preset p = preset_by_name(preset);
+  std::vector<std::pair<std::string, std::string>> spelt;  // planner keys as given, and values
   for (const auto& text : sets) {
     const ParamOverride o = parse_override(text);
     if (p.apply(o)) continue;
     if (planner_overrides == nullptr) {
       throw InputError("unknown parameter '" + o.key + "' (see `uavca params`)");
     }
-    planner_overrides->push_back(o);
+    // A planner's key by the name it stands for, so that a study records `astar.alpha` however
+    // it was spelt; the same parameter under both spellings, with two values, is ambiguous.
+    const std::string name = canonical_planner_key(o.key);
+    for (const auto& [earlier, value] : spelt) {
+      if (canonical_planner_key(earlier) == name && earlier != o.key && value != o.value) {
+        throw InputError("--set " + earlier + "=" + value + " and --set " + o.key + "=" + o.value +
+                         " set the same parameter (" + name + ") to two values");
+      }
+    }
+    spelt.push_back({o.key, o.value});
+    planner_overrides->push_back({name, o.value});
   }
   // The parameters' own ranges are what is physically sensible; what the machine can hold is
   // the limits' to say (core/limits.hpp), with how to raise them.

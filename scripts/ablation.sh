@@ -28,17 +28,17 @@ py=/usr/bin/python3
 # name | --set values (space-separated) | hypothesis: what the thesis may have done, and where it says so.
 variants=(
   "crash-cell|crash_rule=cell|The thesis counts a crash when two UAVs are in the same grid cell at the same time step (4.1 c), not when they come within three wingspans at any moment."
-  "eq35-uncapped|aggressive_reach_cells=1000000|The aggressive heuristic sums each intruder's full Manhattan distance as Eq. 3.5 prints it (3.3.3), without our cap, so that far intruders weigh as much as near ones."
+  "eq35-uncapped|astar.aggressive_reach_cells=1000000|The aggressive heuristic sums each intruder's full Manhattan distance as Eq. 3.5 prints it (3.3.3), without our cap, so that far intruders weigh as much as near ones."
   "no-hold|hold_s=0|A UAV avoids only while a conflict is predicted or an intruder is within the alert range (3.3: 'as long as UAVs are too close ... A* remains active'), with no 35 s hold."
   "long-hold|hold_s=120|A UAV flies its plan out: the detection 'is stopped for 35 seconds' when A* starts (3.3) and A* stays active while UAVs are close, so avoidance lasts far beyond 35 s."
   "radius-only|radius_only_reach=true|ArduPilot flies to each waypoint until it is within the acceptance radius (3.3), so a missed waypoint is orbited back to, which lengthens paths and the time in the air."
   "bare-starts|min_start_separation_m=0|Starts are random points of the field (4.1) with no minimum separation, so some dense scenarios start two UAVs already in conflict or about to crash."
   "step-kinematics|kinematics=step|A UAV moves one cell per step (4.1: 'one second to traverse a 5 m x 5 m grid'), turning then flying straight, not along a turn-rate-limited arc."
-  "swept-flyable|motion=flyable danger_model=swept|The A* searches moves the Easy Star can fly (3.1, and 3.3.3's 'search over nodes of motion primitives'), with every moment of a move checked against the intruders, not the literal 8-heading grid."
+  "swept-flyable|astar.motion=flyable astar.danger_model=swept|The A* searches moves the Easy Star can fly (3.1, and 3.3.3's 'search over nodes of motion primitives'), with every moment of a move checked against the intruders, not the literal 8-heading grid."
   "start-north|start_north=true|The scenarios give a start point and waypoints but no heading (4.1), so every UAV may have started pointing the same way (north) instead of at its first waypoint."
   "long-legs|leg_max_m=150|The waypoints lie 'a certain radius 50 meters' apart so that 'each UAV will travel at least 200 meters' (4.1): read as legs of at least 50 m, here drawn from 50 to 150 m, so UAVs stay longer in the air."
   "conflict-square|conflict_distance_m=42.43|Conflicts are pairs 'within 6 grids' (4.1 b) on the grid, 6 cells in x and in y (up to 42.4 m on the diagonal), not a 30 m circle; the detector's conflict distance changes with it."
-  "thesis-literal|crash_rule=cell min_start_separation_m=0 kinematics=step radius_only_reach=true aggressive_reach_cells=1000000|Every literal reading at once: the cell crash rule, bare starts, one cell per step, waypoints reached only within the radius and Eq. 3.5 uncapped."
+  "thesis-literal|crash_rule=cell min_start_separation_m=0 kinematics=step radius_only_reach=true astar.aggressive_reach_cells=1000000|Every literal reading at once: the cell crash rule, bare starts, one cell per step, waypoints reached only within the radius and Eq. 3.5 uncapped."
 )
 
 if [[ ! -f "$uavca" ]]; then

@@ -34,7 +34,7 @@ list(TRANSFORM uavca_planner_modules PREPEND uavca::planner_)
 uavca_module(planners SOURCES planners/registry.cpp DEPS ${uavca_planner_modules})
 uavca_module(sim SOURCES sim/guidance.cpp sim/autopilot.cpp sim/crash_check.cpp sim/crash_judge.cpp sim/metrics.cpp
              sim/metric_columns.cpp sim/metrics_recorder.cpp sim/avoidance_controller.cpp sim/world.cpp sim/simulator.cpp
-             sim/preset.cpp sim/score_sheet.cpp sim/testbed_geometry.cpp DEPS uavca::plan)
+             sim/sim_params.cpp sim/preset.cpp sim/score_sheet.cpp sim/testbed_geometry.cpp DEPS uavca::plan)
 # MAVLink, written here from the published definitions: framing, messages, the mission protocol,
 # UDP; and the link and simulated vehicles built on them.
 uavca_module(link SOURCES link/frame.cpp link/messages.cpp link/udp.cpp link/mission_protocol.cpp link/mission_items.cpp

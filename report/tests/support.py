@@ -40,7 +40,9 @@ def run_row(run_id, planner, scenario, field=500, uavs=2, **metrics):
     """A run that every UAV survived, with `metrics` set on top."""
     row = dict(run_id=run_id, field_m=field, uavs=uavs, scenario=scenario, scenario_seed=scenario,
                planner=planner, crash_rule="distance", crashes=0, crashed_uavs=0, conflicts=0,
-               survival_rate=1.0, deviation_ratio_mean=1.0, deviation_ratio_max=1.0)
+               survival_rate=1.0, deviation_ratio_mean=1.0, deviation_ratio_max=1.0,
+               missions_completed=uavs, duration_s=100.0, planner_calls=0, plan_time_ms_p50=0.0,
+               plan_time_ms_p99=0.0, plan_time_ms_max=0.0, fallbacks=0, boundary_clamps=0)
     row.update(metrics)
     return row
 
@@ -48,7 +50,9 @@ def run_row(run_id, planner, scenario, field=500, uavs=2, **metrics):
 def uav_rows(run_id, n=2, crashed=(), deviation=1.0):
     return [dict(run_id=run_id, uav_index=i, uav_id=f"u{i}", crashed=int(i in crashed),
                  completed=int(i not in crashed), deviation_ratio=None if i in crashed else deviation,
-                 cooperative=1) for i in range(n)]
+                 cooperative=1, waypoints_reached=0 if i in crashed else 1, waypoints_total=1,
+                 distance_flown_m=400.0 * deviation, straight_length_m=400.0, planner_calls=0,
+                 fallbacks=0) for i in range(n)]
 
 
 class FolderTest(unittest.TestCase):

@@ -123,3 +123,29 @@ class Cooperation(FolderTest):
         s = Study(self.tmp)
         self.assertTrue(s.has_coop_column)
         self.assertEqual(s.n_noncoop, 1)
+
+
+class PlannerKeys(FolderTest):
+    """The A* keys are `astar.*`; a study written when they were bare reads the same."""
+
+    def settings(self, planner_params):
+        return {"planners": ["astar-conservative"], "planner_params": planner_params}
+
+    def test_bare_and_prefixed_keys_read_alike(self):
+        from uavca_report.formatting import astar_form
+        forms = []
+        for pp in ({"motion": "flyable", "danger_model": "swept"},
+                   {"astar.motion": "flyable", "astar.danger_model": "swept"}):
+            write_study(self.tmp, [run_row("r1", "astar-conservative", 0)], uav_rows("r1"),
+                        settings=self.settings({**pp, "dijkstra.motion": "grid"}))
+            s = Study(self.tmp)
+            self.assertEqual(s.settings["planner_params"],
+                             {"astar.motion": "flyable", "astar.danger_model": "swept", "dijkstra.motion": "grid"})
+            forms.append(astar_form(s))
+        self.assertEqual(forms[0], forms[1])
+        self.assertTrue(forms[0].startswith("swept, flyable"), forms[0])
+
+    def test_planner_params_must_be_an_object(self):
+        write_study(self.tmp, [run_row("r1", "none", 0)], uav_rows("r1"), settings={"planner_params": [1]})
+        with self.assertRaisesRegex(InputError, r"`planner_params` must be an object"):
+            Study(self.tmp)

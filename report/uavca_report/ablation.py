@@ -7,7 +7,7 @@ import os
 
 from .claims import Evaluator
 from .claims.base import COUNT_TOL, PROB_TOL, REL_TOL
-from .data import Study
+from .data import Study, planner_key
 from .formatting import md_table, setting_text
 
 ABLATION_DIR = "ablation"     # DIR/ablation/<name>/: one variant study and its variant.json (scripts/ablation.sh)
@@ -110,6 +110,7 @@ def read_variants(study):
             mp = {**(ms.get("params") or {}), **(ms.get("planner_params") or {})}
             vp = {**(vs.settings.get("params") or {}), **(vs.settings.get("planner_params") or {})}
             own = {x.split("=", 1)[0] for x in sets}
+            own |= {planner_key(k) for k in own}  # a variant's --set may use a bare A* key
             stale = [k for k in sorted(set(mp) | set(vp)) if k not in own and str(mp.get(k)) != str(vp.get(k))]
             if stale:
                 problems.append(f"`{vname}` ran with other parameters than the main study and its --set ("

@@ -3,10 +3,10 @@ results store beside the CSVs), runs.csv and uavs.csv read by its types, and stu
 
 columns.json names each table's columns in order, with its type (integer, real, text or bool)
 and whether it is part of the key. The report takes the types from there and spells no column's
-type itself: it names only the columns it reads. A cell may be empty (null) unless its column is
-a key of a number type or a bool (a flag is 0 or 1), or columns.json says `"nullable": false`;
-a text cell is never null, since a CSV cannot tell an empty text from none (a seeded run's
-`course` is empty)."""
+type itself: it names only the columns it reads. A cell may be empty (null) only where
+columns.json says `"nullable": true` (a file without the word: unless its column is a key of a
+number type or a bool); a text cell is never null, since a CSV cannot tell an empty text from
+none (a seeded run's `course` is empty)."""
 import csv
 import json
 import math
@@ -177,6 +177,13 @@ def to_float_array(values):
     return np.array([np.nan if v is None else float(v) for v in values], dtype=float)
 
 
+def planner_key(key):
+    """A planner parameter's key by the name uavca records it under: every planner's keys are
+    prefixed with its name, and a bare key is one of the A* keys that earlier versions wrote bare
+    (`motion` for `astar.motion`), which uavca still takes as an alias."""
+    return key if "." in key else "astar." + key
+
+
 class Study:
     """The runs, the UAV rows and the study's settings, with groupings for the figures."""
 
@@ -295,9 +302,11 @@ class Study:
         for key in ("planners", "uavs", "fields"):
             if key in s and not isinstance(s[key], list):
                 raise InputError(f"{path}: `{key}` must be a list")
-        for key in ("overrides", "params"):
+        for key in ("overrides", "params", "planner_params"):
             if key in s and not isinstance(s[key], dict):
                 raise InputError(f"{path}: `{key}` must be an object")
+        if "planner_params" in s:
+            s["planner_params"] = {planner_key(k): v for k, v in s["planner_params"].items()}
         return s
 
     # ---- selections

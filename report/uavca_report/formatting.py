@@ -72,14 +72,14 @@ def astar_form(study):
     if not any(str(p).startswith("astar") for p in planners):
         return None
     pp = study.settings.get("planner_params") or {}
-    motion, danger = pp.get("motion", "grid"), pp.get("danger_model", "cell")
+    motion, danger = pp.get("astar.motion", "grid"), pp.get("astar.danger_model", "cell")
     if motion == "flyable" and danger == "swept":
         text = "swept, flyable: moves at the turn rate from the UAV's own pose, dangerous grids swept over each move"
     elif motion == "grid" and danger == "cell":
         text = "the thesis's as printed: 8 headings a cell, dangerous grids at the arrival cell and step"
     else:
         text = "mixed"
-    return f"{text} (`motion={motion}`, `danger_model={danger}`)"
+    return f"{text} (`astar.motion={motion}`, `astar.danger_model={danger}`)"
 
 
 def courses_origin(s):

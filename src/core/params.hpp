@@ -4,9 +4,12 @@
 // checked (unknown keys and out-of-range values rejected, naming the key) and `uavca planners`
 // can list every parameter with its default.
 #include <cmath>
+#include <cstddef>
+#include <functional>
 #include <limits>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -44,24 +47,35 @@ class ParamTable {
  public:
   ParamTable& real(std::string_view name, double P::*field, std::string_view unit, double min,
                    double max, std::string_view doc) {
-    entries_.push_back({name, unit, doc, min, max, field, {}});
+    entries_.push_back({std::string(name), unit, doc, min, max, field, {}});
     return *this;
   }
   ParamTable& integer(std::string_view name, int P::*field, std::string_view unit, int min, int max,
                       std::string_view doc) {
-    entries_.push_back({name, unit, doc, double(min), double(max), field, {}});
+    entries_.push_back({std::string(name), unit, doc, double(min), double(max), field, {}});
     return *this;
   }
   ParamTable& flag(std::string_view name, bool P::*field, std::string_view doc) {
-    entries_.push_back({name, "", doc, 0, 1, field, {}});
+    entries_.push_back({std::string(name), "", doc, 0, 1, field, {}});
     return *this;
   }
-  // An enumerated parameter: the int field holds the index of the chosen name.
-  ParamTable& choice(std::string_view name, int P::*field, std::vector<std::string_view> choices,
-                     std::string_view doc) {
-    entries_.push_back({name, "", doc, 0, double(choices.size() - 1), field, std::move(choices)});
+  // An enumerated parameter of enum type E: `choices` names E's enumerators in their order
+  // (0, 1, ...), and the text is the name.
+  template <class E>
+  requires std::is_enum_v<E> ParamTable& choice(std::string_view name, E P::*field,
+                                                std::vector<std::string_view> choices,
+                                                std::string_view doc) {
+    const Choice c{[field](const P& p) { return std::size_t(p.*field); },
+                   [field](P& p, std::size_t i) { p.*field = E(i); }};
+    entries_.push_back(
+        {std::string(name), "", doc, 0, double(choices.size() - 1), c, std::move(choices)});
     return *this;
   }
+  // The same entries under other names: each of `from`'s, its name prefixed with `prefix`.
+  // Fields of a base struct are fields of P.
+  template <class Q>
+  requires std::is_base_of_v<Q, P> ParamTable& add(const ParamTable<Q>& from,
+                                                   std::string_view prefix);
 
   [[nodiscard]] bool has(std::string_view name) const { return find(name) != nullptr; }
 
@@ -69,10 +83,10 @@ class ParamTable {
   void set(P& params, std::string_view name, std::string_view text) const {
     const Entry* e = find(name);
     if (e == nullptr) throw_param_error(name, "unknown parameter");
-    if (!e->choices.empty()) {
+    if (const auto* c = std::get_if<Choice>(&e->field)) {
       for (std::size_t i = 0; i < e->choices.size(); ++i) {
         if (e->choices[i] == text) {
-          params.*std::get<int P::*>(e->field) = int(i);
+          c->set(params, i);
           return;
         }
       }
@@ -103,7 +117,7 @@ class ParamTable {
 
   // A struct built in code is checked the way text is: each value goes through set() as the
   // text describe() gives it, so the two checks cannot disagree. Throws InputError naming the
-  // first value out of its range or not finite. Choice fields must hold a valid index.
+  // first value out of its range or not finite, or a choice holding no named enumerator.
   void check(const P& params) const {
     for (const ParamInfo& info : describe(params)) {
       P scratch;
@@ -127,9 +141,18 @@ class ParamTable {
   }
 
  private:
-  using Field = std::variant<double P::*, int P::*, bool P::*>;
+  template <class>
+  friend class ParamTable;
+
+  // An enum field, seen through its enumerator's index.
+  struct Choice {
+    std::function<std::size_t(const P&)> get;
+    std::function<void(P&, std::size_t)> set;
+  };
+  using Field = std::variant<double P::*, int P::*, bool P::*, Choice>;
   struct Entry {
-    std::string_view name, unit, doc;
+    std::string name;
+    std::string_view unit, doc;
     double min, max;
     Field field;
     std::vector<std::string_view> choices;
@@ -156,7 +179,11 @@ class ParamTable {
   }
 
   static std::string value_of(const Entry& e, const P& params) {
-    if (!e.choices.empty()) return std::string(e.choices[params.*std::get<int P::*>(e.field)]);
+    if (const auto* c = std::get_if<Choice>(&e.field)) {
+      const std::size_t i = c->get(params);
+      return i < e.choices.size() ? std::string(e.choices[i])
+                                  : "(enumerator " + std::to_string(i) + ")";
+    }
     if (auto* b = std::get_if<bool P::*>(&e.field)) return params.**b ? "true" : "false";
     if (auto* i = std::get_if<int P::*>(&e.field)) return std::to_string(params.**i);
     return format_number(params.*std::get<double P::*>(e.field));
@@ -164,5 +191,27 @@ class ParamTable {
 
   std::vector<Entry> entries_;
 };
+
+template <class P>
+template <class Q>
+requires std::is_base_of_v<Q, P> ParamTable<P>
+&ParamTable<P>::add(const ParamTable<Q>& from, std::string_view prefix) {
+  for (const auto& e : from.entries_) {
+    Field field = std::visit(
+        [](const auto& f) -> Field {
+          using F = std::decay_t<decltype(f)>;
+          if constexpr (std::is_same_v<F, typename ParamTable<Q>::Choice>) {
+            return Choice{[get = f.get](const P& p) { return get(p); },
+                          [set = f.set](P& p, std::size_t i) { set(p, i); }};
+          } else {
+            return f;  // a pointer to a member of Q is one to a member of P
+          }
+        },
+        e.field);
+    entries_.push_back(
+        {std::string(prefix) + e.name, e.unit, e.doc, e.min, e.max, std::move(field), e.choices});
+  }
+  return *this;
+}
 
 }  // namespace uavca

@@ -1,8 +1,8 @@
 #include "io/result_json.hpp"
 
 #include <cmath>
-#include <limits>
-#include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "core/error.hpp"
 #include "sim/metric_columns.hpp"
@@ -58,11 +58,34 @@ json metrics_to_json(const RunMetrics& m) {
 
 namespace {
 
-std::optional<double> optional_of(const json& v) {
-  return v.is_null() ? std::nullopt : std::optional<double>(v.get<double>());
+// A column's value from the result JSON, by the column's type.
+ColumnValue value_of(const json& v, ColumnType type) {
+  if (v.is_null()) return {};
+  switch (type) {
+    case ColumnType::kInteger:
+      return v.get<std::int64_t>();
+    case ColumnType::kBool:
+      return std::int64_t(v.get<bool>() ? 1 : 0);
+    case ColumnType::kReal:
+      return v.get<double>();
+    case ColumnType::kText:
+      break;
+  }
+  return v.get<std::string>();
 }
-std::optional<std::int64_t> optional_integer_of(const json& v) {
-  return v.is_null() ? std::nullopt : std::optional<std::int64_t>(v.get<std::int64_t>());
+
+// The row's fields from the columns of the metric schema that the result JSON holds.
+template <class Row>
+void take_columns(const json& in, std::span<const MetricColumn<Row>> columns, Row& row) {
+  for (const auto& c : columns) {
+    if (c.json_key.empty() || c.assign == nullptr) continue;
+    const std::string key(c.json_key);
+    try {
+      c.assign(row, value_of(in.at(key), c.type));
+    } catch (const std::invalid_argument& e) {
+      throw InputError("malformed run metrics: " + key + ": " + e.what());
+    }
+  }
 }
 
 }  // namespace
@@ -71,35 +94,7 @@ RunMetrics metrics_from_json(const json& j) {
   try {
     RunMetrics m;
     m.planner = j.at("planner").get<std::string>();
-    const std::string rule = j.at("crash_rule").get<std::string>();
-    m.crash_rule = rule == "cell"      ? CrashRule::kCell
-                   : rule == "sampled" ? CrashRule::kSampled
-                                       : CrashRule::kDistance;
-    m.uav_count = j.at("uavs_total").get<int>();
-    m.crashes = j.at("crashes").get<int>();
-    m.crashed_uavs = j.at("crashed_uavs").get<int>();
-    m.conflicts = j.at("conflicts").get<std::int64_t>();
-    m.survival_rate = j.at("survival_rate").get<double>();
-    m.deviation_ratio_mean = optional_of(j.at("deviation_ratio_mean"));
-    m.deviation_ratio_max = optional_of(j.at("deviation_ratio_max"));
-    m.min_separation_m = j.at("min_separation_m").is_null()
-                             ? std::numeric_limits<double>::infinity()
-                             : j.at("min_separation_m").get<double>();
-    m.missions_completed = j.at("missions_completed").get<int>();
-    m.time_to_complete_s_mean = optional_of(j.at("time_to_complete_s_mean"));
-    m.duration_s = j.at("duration_s").get<double>();
-    m.planner_calls = j.at("planner_calls").get<std::int64_t>();
-    m.plan_time_ms_p50 = j.at("plan_time_ms_p50").get<double>();
-    m.plan_time_ms_p99 = j.at("plan_time_ms_p99").get<double>();
-    m.plan_time_ms_max = j.at("plan_time_ms_max").get<double>();
-    m.nodes_expanded = optional_integer_of(j.at("nodes_expanded"));
-    // Results of before velocity policies counted their own work have neither key.
-    m.policy_work = optional_integer_of(j.value("policy_work", json()));
-    m.policy_work_unit = j.value("policy_work_unit", json()).is_null()
-                             ? std::string()
-                             : j.at("policy_work_unit").get<std::string>();
-    m.fallbacks = j.at("fallbacks").get<std::int64_t>();
-    m.boundary_clamps = j.at("boundary_clamps").get<std::int64_t>();
+    take_columns(j, run_metric_columns(), m);
     for (const auto& c : j.at("crash_events")) {
       m.crash_events.push_back(
           {c.at("time_s").get<double>(),
@@ -110,24 +105,10 @@ RunMetrics metrics_from_json(const json& j) {
     }
     for (const auto& u : j.at("uavs")) {
       UavOutcome o;
-      o.id = u.at("id").get<std::string>();
-      o.cooperative = u.value("cooperative", true);  // results of before non-cooperative UAVs
-      o.crashed = u.at("crashed").get<bool>();
-      o.crash_time_s = optional_of(u.at("crash_time_s"));
-      o.waypoints_reached = u.at("waypoints_reached").get<int>();
-      o.waypoints_total = u.at("waypoints_total").get<int>();
-      if (u.contains("waypoint_passes")) {  // results of before the passes were recorded
-        for (const auto& w : u.at("waypoint_passes")) {
-          o.waypoint_passes.push_back({w.at("time_s").get<double>(), w.at("miss_m").get<double>()});
-        }
+      take_columns(u, uav_metric_columns(), o);
+      for (const auto& w : u.at("waypoint_passes")) {
+        o.waypoint_passes.push_back({w.at("time_s").get<double>(), w.at("miss_m").get<double>()});
       }
-      o.completed = u.at("completed").get<bool>();
-      o.completion_time_s = optional_of(u.at("completion_time_s"));
-      o.distance_flown_m = u.at("distance_flown_m").get<double>();
-      o.straight_length_m = u.at("straight_length_m").get<double>();
-      o.deviation_ratio = optional_of(u.at("deviation_ratio"));
-      o.planner_calls = u.at("planner_calls").get<std::int64_t>();
-      o.fallbacks = u.at("fallbacks").get<std::int64_t>();
       m.uavs.push_back(std::move(o));
     }
     return m;

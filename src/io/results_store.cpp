@@ -26,6 +26,7 @@ struct KeyColumn {
   ColumnType type;
   const char* sql;  // its SQL type and constraints
   const char* description;
+  bool may_be_empty = false;  // in the CSV: an empty cell
 };
 
 // The store's tables: each run's key, then the metric schema's columns (sim/metric_columns.hpp),
@@ -38,7 +39,7 @@ constexpr KeyColumn kRunKey[] = {
     {"scenario_seed", ColumnType::kText, "TEXT NOT NULL", "the seed its scenario was drawn from"},
     {"planner", ColumnType::kText, "TEXT NOT NULL", "the planner flown"}};
 constexpr KeyColumn kRunCourse[] = {{"course", ColumnType::kText, "TEXT NOT NULL DEFAULT ''",
-                                     "the course file's name; empty in a seeded grid"}};
+                                     "the course file's name; empty in a seeded grid", true}};
 constexpr KeyColumn kUavKey[] = {
     {"run_id", ColumnType::kText, "TEXT NOT NULL", "the run's id"},
     {"uav_index", ColumnType::kInteger, "INTEGER NOT NULL", "the UAV's place in the scenario"}};
@@ -88,20 +89,23 @@ std::string insert_sql(const char* table, std::size_t keys,
 }
 
 // columns.json's description of a table: its columns in order, each with its name, unit, type,
-// whether it is deterministic, whether it is part of the key, and what it means.
+// whether it is deterministic, whether it is part of the key, whether its CSV cell may be empty
+// (null, or an empty text), and what it means.
 nlohmann::json column_json(const char* name, ColumnType type, std::string_view unit,
-                           bool deterministic, bool key, std::string_view description) {
+                           bool deterministic, bool key, bool nullable,
+                           std::string_view description) {
   return {{"name", name},
           {"unit", std::string(unit)},
           {"type", std::string(to_string(type))},
           {"deterministic", deterministic},
           {"key", key},
+          {"nullable", nullable},
           {"description", std::string(description)}};
 }
 void add_keys(nlohmann::json& out, std::span<const KeyColumn> keys) {
   for (const auto& k : keys) {
     out.push_back(column_json(k.name, k.type, std::string_view(k.name) == "field_m" ? "m" : "",
-                              true, true, k.description));
+                              true, true, k.may_be_empty, k.description));
   }
 }
 template <class Row>
@@ -109,7 +113,7 @@ void add_metrics(nlohmann::json& out, std::span<const MetricColumn<Row>> columns
   for (const auto& c : columns) {
     if (!c.stored) continue;
     out.push_back(column_json(std::string(c.name).c_str(), c.type, c.unit, c.deterministic, false,
-                              c.description));
+                              c.nullable, c.description));
   }
 }
 std::string columns_json() {

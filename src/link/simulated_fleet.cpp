@@ -180,7 +180,7 @@ void SimulatedFleet::step(double now_s) {
   }
   std::vector<std::size_t> hit;
   for (const auto& [pair, d] :
-       tick_close_pairs(sim.crash(), motion, sim.crash_distance_m, summary_.min_separation_m)) {
+       tick_close_pairs(sim.crash_rule, motion, sim.crash_distance_m, summary_.min_separation_m)) {
     if (d >= sim.crash_distance_m) continue;
     const Vehicle& a = *vehicles_[pair.first];
     const Vehicle& b = *vehicles_[pair.second];

@@ -35,6 +35,18 @@ PlannerEntry velocity_policy(PlannerEntry e, std::string work_unit, bool indepen
 }
 constexpr auto kPath = PlannerFamily::kPathPlanner;
 
+// The bare names of the A* keys (`alpha` for `astar.alpha`), which earlier versions used.
+std::vector<std::pair<std::string, std::string>> bare_astar_aliases(
+    const std::vector<ParamInfo>& params) {
+  std::vector<std::pair<std::string, std::string>> aliases;
+  for (const ParamInfo& p : params) {
+    if (p.name.starts_with(kAstarPrefix)) {
+      aliases.emplace_back(p.name.substr(kAstarPrefix.size()), p.name);
+    }
+  }
+  return aliases;
+}
+
 PlannerEntry astar_entry(HeuristicKind kind) {
   const bool conservative = kind == HeuristicKind::kConservative;
   const auto& table = AstarParams::table(kind);
@@ -47,7 +59,10 @@ PlannerEntry astar_entry(HeuristicKind kind) {
                     "corrected: the goal distance outside the danger sum, distances capped)";
   e.source = "thesis 3.2-3.3";
   e.params = table.describe(AstarParams{});
-  e.accepts = [&table](std::string_view key) { return table.has(key); };
+  e.aliases = bare_astar_aliases(e.params);
+  e.accepts = [&table](std::string_view key) {
+    return table.has(key) || table.has(canonical_planner_key(key));
+  };
   e.make = [kind, &table](std::span<const ParamOverride> overrides,
                           const PlannerContext&) -> PlannerFactory {
     AstarParams params;
@@ -95,7 +110,9 @@ PlannerEntry adaptive_entry() {
       if (!listed) e.params.push_back(info);
     }
   }
-  e.accepts = [&](std::string_view key) {
+  e.aliases = bare_astar_aliases(e.params);
+  e.accepts = [&](std::string_view bare_or_not) {
+    const std::string key = canonical_planner_key(bare_or_not);
     return AdaptiveParams::table().has(key) || conservative.has(key) || aggressive.has(key);
   };
   e.make = [&](std::span<const ParamOverride> overrides, const PlannerContext&) -> PlannerFactory {
@@ -227,6 +244,33 @@ const std::vector<PlannerEntry>& planner_registry() {
            kPath, false, "#e7ba52"),
   };
   return registry;
+}
+
+PlannerFactory PlannerEntry::configure(std::span<const ParamOverride> overrides,
+                                       const PlannerContext& context) const {
+  std::vector<ParamOverride> named(overrides.begin(), overrides.end());
+  for (ParamOverride& o : named) {
+    for (const auto& [alias, name] : aliases) {
+      if (o.key == alias) o.key = name;
+    }
+  }
+  return make(named, context);
+}
+
+std::string canonical_planner_key(std::string_view key) {
+  for (const auto& e : planner_registry()) {
+    for (const auto& [alias, name] : e.aliases) {
+      if (alias == key) return name;
+    }
+  }
+  return std::string(key);
+}
+
+std::vector<ParamOverride> canonical_planner_overrides(std::span<const ParamOverride> overrides) {
+  std::vector<ParamOverride> out;
+  out.reserve(overrides.size());
+  for (const ParamOverride& o : overrides) out.push_back({canonical_planner_key(o.key), o.value});
+  return out;
 }
 
 const PlannerEntry* find_planner(std::string_view name) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/params.hpp"
@@ -37,14 +38,18 @@ struct PlannerEntry {
   bool plans_independently = false;
   std::string colour;  // "#rrggbb": the report's colour for it, the same in every figure
   std::vector<ParamInfo> params;
+  // Names its parameters are also known by, each with the one it stands for: the bare A* keys
+  // of earlier versions (`alpha` for `astar.alpha`).
+  std::vector<std::pair<std::string, std::string>> aliases;
+  // Whether `key` (a name or an alias) is one of its parameters.
   std::function<bool(std::string_view key)> accepts;
-  // Checks the overrides (unknown key or bad value: InputError naming it) and returns a factory.
+  // Checks the overrides, by their names (unknown key or bad value: InputError naming it), and
+  // returns a factory.
   std::function<PlannerFactory(std::span<const ParamOverride>, const PlannerContext&)> make;
 
+  // As make, aliases first turned into the names they stand for.
   [[nodiscard]] PlannerFactory configure(std::span<const ParamOverride> overrides,
-                                         const PlannerContext& context = {}) const {
-    return make(overrides, context);
-  }
+                                         const PlannerContext& context = {}) const;
 };
 
 [[nodiscard]] const std::vector<PlannerEntry>& planner_registry();
@@ -52,6 +57,11 @@ struct PlannerEntry {
 [[nodiscard]] const PlannerEntry* find_planner(std::string_view name);
 // The registered names, comma-separated, for error messages.
 [[nodiscard]] std::string planner_names();
+// The name a planner parameter's key stands for: an alias's name (`alpha`: `astar.alpha`), any
+// other key itself. A study records its planner parameters by these names.
+[[nodiscard]] std::string canonical_planner_key(std::string_view key);
+[[nodiscard]] std::vector<ParamOverride> canonical_planner_overrides(
+    std::span<const ParamOverride> overrides);
 // The names of the planners that plan independently, comma-separated (the --threads help).
 [[nodiscard]] std::string independent_planner_names();
 

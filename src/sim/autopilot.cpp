@@ -19,7 +19,7 @@ FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParam
   const Vec2 waypoint = m.waypoints[next_waypoint];
   double command =
       pursuit.empty() ? heading_to(pose, waypoint) : pursuit.command(pose, sim.path_lookahead_m);
-  if (sim.tick_kinematics() == TickKinematics::kTestbed) {
+  if (sim.kinematics == TickKinematics::kTestbed) {
     // AU_UAV_ROS's plane flies to a point (its destination); a plan's heading becomes the point
     // that far ahead along it. Nothing keeps it in the field.
     const Vec2 aim =
@@ -31,7 +31,7 @@ FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParam
     return {next, wrap_pi(next.heading_rad - pose.heading_rad) / sim.tick_s};
   }
   command = guard_field(field, pose, command, m.spec.turn_radius_m());
-  if (sim.tick_kinematics() == TickKinematics::kStep) {
+  if (sim.kinematics == TickKinematics::kStep) {
     // AU_UAV_ROS: the heading turns by at most the rate times the tick, then the plane flies
     // straight along it for the whole tick.
     const double limit = m.spec.max_turn_rate_rad_s * sim.tick_s;
@@ -44,7 +44,7 @@ FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParam
 }
 
 double Autopilot::distance_to(Vec2 p, const Field& field, const SimParams& sim) const {
-  return sim.separation_model() == Separation::kHaversine
+  return sim.separation == Separation::kHaversine
              ? earth_of(earth, field).distance_m(pose.position, p)
              : distance(pose.position, p);
 }

@@ -36,8 +36,7 @@ namespace {
 class DistanceJudge final : public CrashJudge {
  public:
   DistanceJudge(const SimParams& sim, const TestbedGeometry& earth)
-      : CrashJudge(CrashRule::kDistance, sim.separation_model(), earth),
-        crash_m_(sim.crash_distance_m) {}
+      : CrashJudge(CrashRule::kDistance, sim.separation, earth), crash_m_(sim.crash_distance_m) {}
 
   TickVerdict over_tick(const TickMotion& motion) override {
     TickVerdict out;
@@ -56,7 +55,7 @@ class DistanceJudge final : public CrashJudge {
 class CellJudge final : public CrashJudge {
  public:
   CellJudge(const SimParams& sim, const TestbedGeometry& earth)
-      : CrashJudge(CrashRule::kCell, sim.separation_model(), earth) {}
+      : CrashJudge(CrashRule::kCell, sim.separation, earth) {}
 
   // Rather than testing every pair, the UAVs are sorted by (cell, index) and by (last cell,
   // cell, index): a cell's UAVs are then one run of the first list, and the UAVs that moved
@@ -119,7 +118,7 @@ class CellJudge final : public CrashJudge {
 class SampledJudge final : public CrashJudge {
  public:
   SampledJudge(const SimParams& sim, const DetectParams& detect, const TestbedGeometry& earth)
-      : CrashJudge(CrashRule::kSampled, sim.separation_model(), earth),
+      : CrashJudge(CrashRule::kSampled, sim.separation, earth),
         crash_m_(sim.crash_distance_m),
         conflict_m_(detect.conflict_distance_m) {}
 
@@ -143,7 +142,7 @@ class SampledJudge final : public CrashJudge {
 
 std::unique_ptr<CrashJudge> make_crash_judge(const SimParams& sim, const DetectParams& detect,
                                              const TestbedGeometry& earth) {
-  switch (sim.crash()) {
+  switch (sim.crash_rule) {
     case CrashRule::kCell:
       return std::make_unique<CellJudge>(sim, earth);
     case CrashRule::kSampled:

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
+#include <stdexcept>
+#include <type_traits>
 
 namespace uavca {
 
@@ -36,17 +39,119 @@ std::string_view sql_type(ColumnType type) {
 
 namespace {
 
-ColumnValue integer(std::int64_t v) { return v; }
-ColumnValue boolean(bool v) { return std::int64_t(v ? 1 : 0); }
-// A real, or nothing for an infinite one (the least separation with one UAV).
-ColumnValue real(double v) { return std::isfinite(v) ? ColumnValue(v) : ColumnValue(); }
-ColumnValue optional(const std::optional<double>& v) { return v ? ColumnValue(*v) : ColumnValue(); }
-ColumnValue optional_integer(const std::optional<std::int64_t>& v) {
-  return v ? ColumnValue(*v) : ColumnValue();
-}
-// A text, or nothing for an empty one.
-ColumnValue text_or_null(const std::string& v) {
-  return v.empty() ? ColumnValue() : ColumnValue(v);
+// How a field's type is a column's value, both ways.
+template <class T>
+struct Cell;
+
+template <class T>
+requires std::is_integral_v<T> &&(!std::is_same_v<T, bool>)struct Cell<T> {
+  static ColumnValue get(T v, bool) { return std::int64_t(v); }
+  static T set(const ColumnValue& v, bool) {
+    if (const auto* i = std::get_if<std::int64_t>(&v)) return T(*i);
+    throw std::invalid_argument("expected an integer");
+  }
+};
+
+template <>
+struct Cell<bool> {
+  static ColumnValue get(bool v, bool) { return std::int64_t(v ? 1 : 0); }
+  static bool set(const ColumnValue& v, bool) { return Cell<std::int64_t>::set(v, false) != 0; }
+};
+
+// A real; a nullable one is empty when infinite (the least separation with one UAV).
+template <>
+struct Cell<double> {
+  static ColumnValue get(double v, bool) {
+    return std::isfinite(v) ? ColumnValue(v) : ColumnValue();
+  }
+  static double set(const ColumnValue& v, bool nullable) {
+    if (const auto* d = std::get_if<double>(&v)) return *d;
+    if (const auto* i = std::get_if<std::int64_t>(&v)) return double(*i);
+    if (nullable && std::holds_alternative<std::monostate>(v)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    throw std::invalid_argument("expected a number");
+  }
+};
+
+template <class T>
+struct Cell<std::optional<T>> {
+  static ColumnValue get(const std::optional<T>& v, bool) {
+    return v ? Cell<T>::get(*v, false) : ColumnValue();
+  }
+  static std::optional<T> set(const ColumnValue& v, bool) {
+    if (std::holds_alternative<std::monostate>(v)) return std::nullopt;
+    return Cell<T>::set(v, false);
+  }
+};
+
+// A text; a nullable one is empty when it says nothing.
+template <>
+struct Cell<std::string> {
+  static ColumnValue get(const std::string& v, bool nullable) {
+    return nullable && v.empty() ? ColumnValue() : ColumnValue(v);
+  }
+  static std::string set(const ColumnValue& v, bool nullable) {
+    if (const auto* t = std::get_if<std::string>(&v)) return *t;
+    if (nullable && std::holds_alternative<std::monostate>(v)) return {};
+    throw std::invalid_argument("expected a text");
+  }
+};
+
+template <>
+struct Cell<CrashRule> {
+  static ColumnValue get(CrashRule v, bool) { return std::string(to_string(v)); }
+  static CrashRule set(const ColumnValue& v, bool) {
+    const std::string text = Cell<std::string>::set(v, false);
+    for (const CrashRule r : {CrashRule::kDistance, CrashRule::kCell, CrashRule::kSampled}) {
+      if (to_string(r) == text) return r;
+    }
+    throw std::invalid_argument("'" + text + "' is not a crash rule");
+  }
+};
+
+template <class T>
+inline constexpr bool kOptional = false;
+template <class T>
+inline constexpr bool kOptional<std::optional<T>> = true;
+
+// A column that is one field of its row, read and set through it; an optional field is
+// nullable, and so is any other that `nullable` says.
+template <auto Field>
+struct Member;
+template <class Row, class T, T Row::*Field>
+struct Member<Field> {
+  template <bool kNullable>
+  static ColumnValue get(const Row& row) {
+    return Cell<T>::get(row.*Field, kNullable);
+  }
+  template <bool kNullable>
+  static void set(Row& row, const ColumnValue& v) {
+    row.*Field = Cell<T>::set(v, kNullable);
+  }
+  using RowType = Row;
+  static constexpr bool kAlwaysNullable = kOptional<T>;
+};
+
+template <auto Field, bool kExtraNullable = false>
+MetricColumn<typename Member<Field>::RowType> field(std::string_view name, std::string_view unit,
+                                                    ColumnType type, bool deterministic,
+                                                    std::string_view description,
+                                                    std::string_view json_key,
+                                                    std::string_view sql_constraint = {}) {
+  using M = Member<Field>;
+  constexpr bool nullable = M::kAlwaysNullable || kExtraNullable;
+  return {name,
+          unit,
+          type,
+          deterministic,
+          description,
+          &M::template get<nullable>,
+          &M::template set<nullable>,
+          nullable,
+          json_key,
+          true,
+          sql_constraint};
 }
 
 constexpr auto kInt = ColumnType::kInteger;
@@ -59,65 +164,78 @@ constexpr auto kBool = ColumnType::kBool;
 std::span<const RunColumn> run_metric_columns() {
   using M = RunMetrics;
   static const RunColumn columns[] = {
-      {"uavs_total", "UAVs", kInt, true, "UAVs in the run",
-       [](const M& m) { return integer(m.uav_count); }, "uavs_total", /*stored=*/false},
-      {"crash_rule", "", kText, true, "`distance`, `sampled` or `cell`",
-       [](const M& m) { return ColumnValue(std::string(to_string(m.crash_rule))); }, "crash_rule",
-       true, "NOT NULL"},
-      {"crashes", "pairs", kInt, true, "crash events: pairs of UAVs that crashed",
-       [](const M& m) { return integer(m.crashes); }, "crashes"},
-      {"crashed_uavs", "UAVs", kInt, true, "UAVs removed by crashes",
-       [](const M& m) { return integer(m.crashed_uavs); }, "crashed_uavs"},
-      {"conflicts", "pair-steps", kInt, true,
-       "at every decision step, the airborne pairs closer than the conflict distance, summed "
-       "over the run (thesis 4.1 b)",
-       [](const M& m) { return integer(m.conflicts); }, "conflicts"},
-      {"survival_rate", "", kReal, true, "(UAVs - crashed UAVs) / UAVs",
-       [](const M& m) { return real(m.survival_rate); }, "survival_rate"},
-      {"deviation_ratio_mean", "", kReal, true,
-       "flown length / straight legs, mean over the UAVs that completed",
-       [](const M& m) { return optional(m.deviation_ratio_mean); }, "deviation_ratio_mean"},
-      {"deviation_ratio_max", "", kReal, true,
-       "flown length / straight legs, largest of the UAVs that completed",
-       [](const M& m) { return optional(m.deviation_ratio_max); }, "deviation_ratio_max"},
-      {"min_separation_m", "m", kReal, true, "least distance between two airborne UAVs, ever",
-       [](const M& m) { return real(m.min_separation_m); }, "min_separation_m"},
-      {"missions_completed", "UAVs", kInt, true, "UAVs that reached all their waypoints",
-       [](const M& m) { return integer(m.missions_completed); }, "missions_completed"},
-      {"time_to_complete_s_mean", "s", kReal, true, "mean mission completion time of those UAVs",
-       [](const M& m) { return optional(m.time_to_complete_s_mean); }, "time_to_complete_s_mean"},
-      {"duration_s", "s", kReal, true, "simulated time until no UAV was left in the air",
-       [](const M& m) { return real(m.duration_s); }, "duration_s"},
-      {"planner_calls", "calls", kInt, true, "re-plans asked for",
-       [](const M& m) { return integer(m.planner_calls); }, "planner_calls"},
-      {"plan_time_ms_p50", "ms", kReal, false, "wall time of one planner call, median",
-       [](const M& m) { return real(m.plan_time_ms_p50); }, "plan_time_ms_p50"},
-      {"plan_time_ms_p99", "ms", kReal, false, "wall time of one planner call, 99th percentile",
-       [](const M& m) { return real(m.plan_time_ms_p99); }, "plan_time_ms_p99"},
-      {"plan_time_ms_max", "ms", kReal, false, "wall time of one planner call, largest",
-       [](const M& m) { return real(m.plan_time_ms_max); }, "plan_time_ms_max"},
-      {"nodes_expanded", "nodes", kInt, true,
-       "search nodes expanded, summed; null for a velocity policy, which does not search",
-       [](const M& m) { return optional_integer(m.nodes_expanded); }, "nodes_expanded"},
-      {"policy_work", "per policy_work_unit", kInt, true,
-       "what a velocity policy counted to decide, summed, in its policy_work_unit; null for a "
-       "path planner",
-       [](const M& m) { return optional_integer(m.policy_work); }, "policy_work"},
-      {"policy_work_unit", "", kText, true,
-       "what policy_work counts: `half-planes` (orca: one per neighbour), `force terms` (apf, "
-       "force-field: one per intruder), `closest approaches` (pca: one per intruder and heading "
-       "tried), `value backups` (mdp: one per intruder on its grid and manoeuvre); null for a "
-       "path planner",
-       [](const M& m) { return text_or_null(m.policy_work_unit); }, "policy_work_unit"},
-      {"fallbacks", "calls", kInt, true, "planner calls that ran out of budget or found no path",
-       [](const M& m) { return integer(m.fallbacks); }, "fallbacks"},
-      {"boundary_clamps", "ticks", kInt, true, "ticks on which a UAV was held at the field's edge",
-       [](const M& m) { return integer(m.boundary_clamps); }, "boundary_clamps"},
+      [] {
+        auto c =
+            field<&M::uav_count>("uavs_total", "UAVs", kInt, true, "UAVs in the run", "uavs_total");
+        c.stored = false;  // the run key's own column
+        return c;
+      }(),
+      field<&M::crash_rule>("crash_rule", "", kText, true, "`distance`, `sampled` or `cell`",
+                            "crash_rule", "NOT NULL"),
+      field<&M::crashes>("crashes", "pairs", kInt, true, "crash events: pairs of UAVs that crashed",
+                         "crashes"),
+      field<&M::crashed_uavs>("crashed_uavs", "UAVs", kInt, true, "UAVs removed by crashes",
+                              "crashed_uavs"),
+      field<&M::conflicts>("conflicts", "pair-steps", kInt, true,
+                           "at every decision step, the airborne pairs closer than the conflict "
+                           "distance, summed over the run (thesis 4.1 b)",
+                           "conflicts"),
+      field<&M::survival_rate>("survival_rate", "", kReal, true, "(UAVs - crashed UAVs) / UAVs",
+                               "survival_rate"),
+      field<&M::deviation_ratio_mean>(
+          "deviation_ratio_mean", "", kReal, true,
+          "flown length / straight legs, mean over the UAVs that completed",
+          "deviation_ratio_mean"),
+      field<&M::deviation_ratio_max>(
+          "deviation_ratio_max", "", kReal, true,
+          "flown length / straight legs, largest of the UAVs that completed",
+          "deviation_ratio_max"),
+      field<&M::min_separation_m, true>("min_separation_m", "m", kReal, true,
+                                        "least distance between two airborne UAVs, ever",
+                                        "min_separation_m"),
+      field<&M::missions_completed>("missions_completed", "UAVs", kInt, true,
+                                    "UAVs that reached all their waypoints", "missions_completed"),
+      field<&M::time_to_complete_s_mean>("time_to_complete_s_mean", "s", kReal, true,
+                                         "mean mission completion time of those UAVs",
+                                         "time_to_complete_s_mean"),
+      field<&M::duration_s>("duration_s", "s", kReal, true,
+                            "simulated time until no UAV was left in the air", "duration_s"),
+      field<&M::planner_calls>("planner_calls", "calls", kInt, true, "re-plans asked for",
+                               "planner_calls"),
+      field<&M::plan_time_ms_p50>("plan_time_ms_p50", "ms", kReal, false,
+                                  "wall time of one planner call, median", "plan_time_ms_p50"),
+      field<&M::plan_time_ms_p99>("plan_time_ms_p99", "ms", kReal, false,
+                                  "wall time of one planner call, 99th percentile",
+                                  "plan_time_ms_p99"),
+      field<&M::plan_time_ms_max>("plan_time_ms_max", "ms", kReal, false,
+                                  "wall time of one planner call, largest", "plan_time_ms_max"),
+      field<&M::nodes_expanded>(
+          "nodes_expanded", "nodes", kInt, true,
+          "search nodes expanded, summed; null for a velocity policy, which does not search",
+          "nodes_expanded"),
+      field<&M::policy_work>("policy_work", "per policy_work_unit", kInt, true,
+                             "what a velocity policy counted to decide, summed, in its "
+                             "policy_work_unit; null for a path planner",
+                             "policy_work"),
+      field<&M::policy_work_unit, true>(
+          "policy_work_unit", "", kText, true,
+          "what policy_work counts: `half-planes` (orca: one per neighbour), `force terms` (apf, "
+          "force-field: one per intruder), `closest approaches` (pca: one per intruder and "
+          "heading tried), `value backups` (mdp: one per intruder on its grid and manoeuvre); "
+          "null for a path planner",
+          "policy_work_unit"),
+      field<&M::fallbacks>("fallbacks", "calls", kInt, true,
+                           "planner calls that ran out of budget or found no path", "fallbacks"),
+      field<&M::boundary_clamps>("boundary_clamps", "ticks", kInt, true,
+                                 "ticks on which a UAV was held at the field's edge",
+                                 "boundary_clamps"),
   };
   return columns;
 }
 
 namespace {
+
+ColumnValue optional(const std::optional<double>& v) { return v ? ColumnValue(*v) : ColumnValue(); }
 
 // The farthest a UAV was from a waypoint when it counted as reached.
 ColumnValue waypoint_miss_max_m(const UavOutcome& u) {
@@ -137,44 +255,49 @@ ColumnValue waypoint_misses_m(const UavOutcome& u) {
   return out;
 }
 
+// A column worked out from the waypoint passes, which the result JSON holds as they are.
+UavColumn from_passes(std::string_view name, std::string_view unit, ColumnType type,
+                      std::string_view description, ColumnValue (*value)(const UavOutcome&)) {
+  return {name, unit, type, true, description, value, nullptr, true, "", true, ""};
+}
+
 }  // namespace
 
 std::span<const UavColumn> uav_metric_columns() {
   using U = UavOutcome;
   static const UavColumn columns[] = {
-      {"uav_id", "", kText, true, "the UAV's id in the scenario",
-       [](const U& u) { return ColumnValue(u.id); }, "id", true, "NOT NULL"},
-      {"crashed", "", kBool, true, "whether it crashed",
-       [](const U& u) { return boolean(u.crashed); }, "crashed"},
-      {"crash_time_s", "s", kReal, true, "when it crashed",
-       [](const U& u) { return optional(u.crash_time_s); }, "crash_time_s"},
-      {"waypoints_reached", "waypoints", kInt, true, "waypoints counted as reached",
-       [](const U& u) { return integer(u.waypoints_reached); }, "waypoints_reached"},
-      {"waypoints_total", "waypoints", kInt, true, "waypoints of its mission",
-       [](const U& u) { return integer(u.waypoints_total); }, "waypoints_total"},
-      {"completed", "", kBool, true, "whether it reached all its waypoints",
-       [](const U& u) { return boolean(u.completed); }, "completed"},
-      {"completion_time_s", "s", kReal, true, "when it reached its last waypoint",
-       [](const U& u) { return optional(u.completion_time_s); }, "completion_time_s"},
-      {"distance_flown_m", "m", kReal, true, "length flown",
-       [](const U& u) { return real(u.distance_flown_m); }, "distance_flown_m"},
-      {"straight_length_m", "m", kReal, true, "straight legs from its start through its waypoints",
-       [](const U& u) { return real(u.straight_length_m); }, "straight_length_m"},
-      {"deviation_ratio", "", kReal, true, "flown length / straight legs, for a finished mission",
-       [](const U& u) { return optional(u.deviation_ratio); }, "deviation_ratio"},
-      {"planner_calls", "calls", kInt, true, "re-plans asked of its planner",
-       [](const U& u) { return integer(u.planner_calls); }, "planner_calls"},
-      {"fallbacks", "calls", kInt, true, "of those, out of budget or with no path",
-       [](const U& u) { return integer(u.fallbacks); }, "fallbacks"},
-      {"cooperative", "", kBool, true, "false: it flew its mission and never avoided",
-       [](const U& u) { return boolean(u.cooperative); }, "cooperative", true,
-       "NOT NULL DEFAULT 1"},
-      {"waypoint_miss_max_m", "m", kReal, true,
-       "the farthest it was from a waypoint when it counted as reached", &waypoint_miss_max_m, "",
-       true, ""},
-      {"waypoint_misses_m", "m", kText, true,
-       "every waypoint's miss distance in order, to the millimetre, separated by spaces",
-       &waypoint_misses_m, "", true, ""},
+      field<&U::id>("uav_id", "", kText, true, "the UAV's id in the scenario", "id", "NOT NULL"),
+      field<&U::crashed>("crashed", "", kBool, true, "whether it crashed", "crashed"),
+      field<&U::crash_time_s>("crash_time_s", "s", kReal, true, "when it crashed", "crash_time_s"),
+      field<&U::waypoints_reached>("waypoints_reached", "waypoints", kInt, true,
+                                   "waypoints counted as reached", "waypoints_reached"),
+      field<&U::waypoints_total>("waypoints_total", "waypoints", kInt, true,
+                                 "waypoints of its mission", "waypoints_total"),
+      field<&U::completed>("completed", "", kBool, true, "whether it reached all its waypoints",
+                           "completed"),
+      field<&U::completion_time_s>("completion_time_s", "s", kReal, true,
+                                   "when it reached its last waypoint", "completion_time_s"),
+      field<&U::distance_flown_m>("distance_flown_m", "m", kReal, true, "length flown",
+                                  "distance_flown_m"),
+      field<&U::straight_length_m>("straight_length_m", "m", kReal, true,
+                                   "straight legs from its start through its waypoints",
+                                   "straight_length_m"),
+      field<&U::deviation_ratio>("deviation_ratio", "", kReal, true,
+                                 "flown length / straight legs, for a finished mission",
+                                 "deviation_ratio"),
+      field<&U::planner_calls>("planner_calls", "calls", kInt, true,
+                               "re-plans asked of its planner", "planner_calls"),
+      field<&U::fallbacks>("fallbacks", "calls", kInt, true,
+                           "of those, out of budget or with no path", "fallbacks"),
+      field<&U::cooperative>("cooperative", "", kBool, true,
+                             "false: it flew its mission and never avoided", "cooperative",
+                             "NOT NULL DEFAULT 1"),
+      from_passes("waypoint_miss_max_m", "m", kReal,
+                  "the farthest it was from a waypoint when it counted as reached",
+                  &waypoint_miss_max_m),
+      from_passes("waypoint_misses_m", "m", kText,
+                  "every waypoint's miss distance in order, to the millimetre, separated by spaces",
+                  &waypoint_misses_m),
   };
   return columns;
 }

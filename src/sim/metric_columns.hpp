@@ -30,6 +30,13 @@ struct MetricColumn {
   bool deterministic;
   std::string_view description;
   ColumnValue (*value)(const Row&);
+  // The row's field set from a value of the column, as the result JSON is read back; throws
+  // std::invalid_argument for a value the field cannot hold (null where it cannot be null).
+  // nullptr for a column worked out from others, which nothing reads back.
+  void (*assign)(Row&, const ColumnValue&);
+  // Whether the column may be empty (null): an optional field, the least separation of a run
+  // with one UAV (infinite), a text that may be left unsaid.
+  bool nullable;
   // Where the column appears besides the results store: the result JSON under this key (empty:
   // not there), and the store (false: a run key the store has as its own column).
   std::string_view json_key;

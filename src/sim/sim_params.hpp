@@ -51,7 +51,7 @@ struct SimParams {
   double acceptance_radius_m = 10.0;
   // Three wingspans of the Easy Star (3 x 1.37 m): the thesis's "within thrice the wingspan".
   double crash_distance_m = 4.11;
-  int crash_rule = int(CrashRule::kDistance);
+  CrashRule crash_rule = CrashRule::kDistance;
   double max_time_s = 600.0;  // a run stops here even if missions are unfinished
   // Pure pursuit on a planned path: the UAV aims this far ahead along it, so that a path of
   // 5 m cells with 45 degree corners is flown as a smooth turn-rate-limited curve.
@@ -64,8 +64,8 @@ struct SimParams {
   // ahead: longer than any planner's horizon reads it (`cooperative` reads 35 s).
   double intent_horizon_s = 40.0;
 
-  int kinematics = int(TickKinematics::kArc);
-  int separation = int(Separation::kPlanar);
+  TickKinematics kinematics = TickKinematics::kArc;
+  Separation separation = Separation::kPlanar;
   // Under kinematics=testbed, how bug for bug its plane's update is (TestbedQuirks).
   bool testbed_int_abs = true;
   bool testbed_literal_step = true;
@@ -80,9 +80,6 @@ struct SimParams {
   // start_north, as AU_UAV_ROS starts every plane) north.
   bool start_north = false;
 
-  [[nodiscard]] CrashRule crash() const { return CrashRule(crash_rule); }
-  [[nodiscard]] TickKinematics tick_kinematics() const { return TickKinematics(kinematics); }
-  [[nodiscard]] Separation separation_model() const { return Separation(separation); }
   [[nodiscard]] static const ParamTable<SimParams>& table();
 };
 

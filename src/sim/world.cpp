@@ -71,7 +71,7 @@ World::World(Scenario scenario, Preset preset, const PlannerFactory& make_planne
                                      preset_.sim.acceptance_radius_m, options.planning_threads,
                                      options.record_trace ? preset_.sim.trace_danger_steps : 0}),
       judge_(make_crash_judge(preset_.sim, preset_.detect, earth_)),
-      recorder_(options.planner_name, preset_.sim.crash(), scenario_.uavs.size(),
+      recorder_(options.planner_name, preset_.sim.crash_rule, scenario_.uavs.size(),
                 options.record_trace, preset_.sim.tick_s),
       ticks_per_step_(std::max(1, int(std::lround(preset_.sim.step_s / preset_.sim.tick_s)))),
       max_ticks_(std::int64_t(std::ceil(preset_.sim.max_time_s / preset_.sim.tick_s - 1e-9))) {
@@ -187,7 +187,7 @@ void World::act() {
     before_[i] = f.pose();
     if (!f.airborne) continue;
     FlownTick flown = f.autopilot.fly(field, *f.mission, sim);
-    if (sim.tick_kinematics() != TickKinematics::kTestbed && !field.contains(flown.pose.position)) {
+    if (sim.kinematics != TickKinematics::kTestbed && !field.contains(flown.pose.position)) {
       flown.pose.position = field.clamp(flown.pose.position);
       recorder_.boundary_clamp();
     }

@@ -26,4 +26,20 @@ std::string study_settings_json(const StudySpec& spec, const Preset& preset,
   return settings.dump();
 }
 
+std::string settings_for_store(const std::string& ours, const std::string& stored,
+                               const std::function<std::string(std::string_view key)>& name_of) {
+  if (stored.empty() || stored == ours) return ours;
+  const nlohmann::json theirs = nlohmann::json::parse(stored, nullptr, false);
+  if (!theirs.is_object() || !theirs.contains("planner_params") ||
+      !theirs["planner_params"].is_object()) {
+    return ours;
+  }
+  nlohmann::json renamed = theirs;
+  renamed["planner_params"] = nlohmann::json::object();
+  for (const auto& [key, value] : theirs["planner_params"].items()) {
+    renamed["planner_params"][name_of(key)] = value;
+  }
+  return renamed.dump() == ours ? stored : ours;
+}
+
 }  // namespace uavca

@@ -11,11 +11,18 @@
 namespace uavca {
 namespace {
 
+enum class Mode { kFast, kSlow, kExact };
+
 struct Knobs {
   double gain = 1.5;
   int count = 3;
   bool enabled = false;
-  int mode = 0;
+  Mode mode = Mode::kFast;
+};
+
+// A struct built on Knobs, whose table takes Knobs's keys under a prefix.
+struct MoreKnobs : Knobs {
+  double extra = 7.0;
 };
 
 const ParamTable<Knobs>& knobs_table() {
@@ -68,9 +75,9 @@ TEST(ParamTable, SetsRealIntegerFlagAndChoice) {
   t.set(k, "enabled", "false");
   EXPECT_FALSE(k.enabled);
   t.set(k, "mode", "exact");
-  EXPECT_EQ(k.mode, 2);
+  EXPECT_EQ(k.mode, Mode::kExact);
   t.set(k, "mode", "fast");
-  EXPECT_EQ(k.mode, 0);
+  EXPECT_EQ(k.mode, Mode::kFast);
 }
 
 TEST(ParamTable, RejectsUnknownKeyNamingIt) {
@@ -131,7 +138,46 @@ TEST(ParamTable, FlagsAndChoicesRejectOtherWords) {
     EXPECT_NE(msg.find("fast|slow|exact"), std::string::npos) << msg;
   }
   EXPECT_FALSE(k.enabled);
-  EXPECT_EQ(k.mode, 0);
+  EXPECT_EQ(k.mode, Mode::kFast);
+}
+
+TEST(ParamTable, CheckRefusesAChoiceHoldingNoNamedEnumerator) {
+  Knobs k;
+  EXPECT_NO_THROW(knobs_table().check(k));
+  k.mode = Mode(3);  // past kExact: only a cast makes it
+  EXPECT_EQ(knobs_table().value_text(k, "mode"), "(enumerator 3)");
+  const std::string msg = input_error_of([&] { knobs_table().check(k); });
+  EXPECT_NE(msg.find("'mode'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("fast|slow|exact"), std::string::npos) << msg;
+}
+
+TEST(ParamTable, AddTakesABaseStructsKeysUnderAPrefix) {
+  ParamTable<MoreKnobs> t;
+  t.real("more.extra", &MoreKnobs::extra, "", 0, 10, "its own").add(knobs_table(), "more.");
+  EXPECT_TRUE(t.has("more.gain"));
+  EXPECT_TRUE(t.has("more.mode"));
+  EXPECT_FALSE(t.has("gain"));
+  MoreKnobs m;
+  t.set(m, "more.gain", "2");
+  t.set(m, "more.count", "4");
+  t.set(m, "more.enabled", "true");
+  t.set(m, "more.mode", "slow");
+  t.set(m, "more.extra", "1");
+  EXPECT_EQ(m.gain, 2.0);
+  EXPECT_EQ(m.count, 4);
+  EXPECT_TRUE(m.enabled);
+  EXPECT_EQ(m.mode, Mode::kSlow);
+  EXPECT_EQ(m.extra, 1.0);
+  // The ranges and docs come along; the messages name the prefixed key.
+  const std::string msg = input_error_of([&] { t.set(m, "more.count", "9"); });
+  EXPECT_NE(msg.find("'more.count'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("[1, 5]"), std::string::npos) << msg;
+  const auto infos = t.describe(m);
+  ASSERT_EQ(infos.size(), 5u);
+  EXPECT_EQ(infos[0].name, "more.extra");
+  EXPECT_EQ(infos[4].name, "more.mode");
+  EXPECT_EQ(infos[4].value, "slow");
+  EXPECT_EQ(infos[4].doc, "a choice");
 }
 
 TEST(ParamTable, DescribeListsDefaultsAndRanges) {

@@ -121,6 +121,9 @@ TEST_F(BadUsage, SimulateArgumentsExitTwoAndWriteNoTrace) {
   expect_usage_error(base + " --planner astar-conservative --set node_budget=1.5", "node_budget");
   expect_usage_error(base + " --planner astar-aggressive --set alpha=3", "alpha");
   expect_usage_error(base + " --planner none --set alpha=3", "alpha");
+  // A bare A* key is an alias of its astar. name: both, with two values, is refused.
+  expect_usage_error(base + " --planner astar-conservative --set alpha=3 --set astar.alpha=4",
+                     "--set alpha=3 and --set astar.alpha=4 set the same parameter (astar.alpha)");
   expect_usage_error(base + " --planner none --preset nosuch", "nosuch");
   // The comparison planners' parameters are checked the same way.
   expect_usage_error(base + " --planner milp --set milp.horizon_s=-1", "milp.horizon_s");

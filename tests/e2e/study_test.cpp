@@ -132,8 +132,8 @@ TEST_F(Study, TheComparePresetFliesTheAstarSearchesInTheirFlyableSweptForm) {
   const std::string grid = " --scenarios 2 --fields 500 --uavs 8 --no-report --jobs 2";
   const std::string astar = " --planners astar-conservative,orca";
   ASSERT_EQ(run("study --preset compare" + astar + grid + " --out " + quoted(path("c"))).status, 0);
-  ASSERT_EQ(run("study --preset thesis --set motion=flyable --set danger_model=swept" + astar +
-                grid + " --out " + quoted(path("f")))
+  ASSERT_EQ(run("study --preset thesis --set astar.motion=flyable --set danger_model=swept" +
+                astar + grid + " --out " + quoted(path("f")))
                 .status,
             0);
   ASSERT_EQ(run("study --preset thesis" + astar + grid + " --out " + quoted(path("t"))).status, 0);
@@ -145,10 +145,29 @@ TEST_F(Study, TheComparePresetFliesTheAstarSearchesInTheirFlyableSweptForm) {
   expect_same_results(path("g"), path("t"));
   EXPECT_NE(read_all(fs::path(path("c")) / "uavs.csv"), read_all(fs::path(path("t")) / "uavs.csv"));
   const auto settings = nlohmann::json::parse(read_all(fs::path(path("c")) / "study.json"));
-  EXPECT_EQ(settings["planner_params"]["motion"], "flyable");
-  EXPECT_EQ(settings["planner_params"]["danger_model"], "swept");
+  EXPECT_EQ(settings["planner_params"]["astar.motion"], "flyable");
+  EXPECT_EQ(settings["planner_params"]["astar.danger_model"], "swept");
+  // A bare A* key (an alias, as --set motion=grid) is recorded by the name it stands for.
   const auto overridden = nlohmann::json::parse(read_all(fs::path(path("g")) / "study.json"));
-  EXPECT_EQ(overridden["planner_params"]["motion"], "grid");
+  EXPECT_EQ(overridden["planner_params"]["astar.motion"], "grid");
+  EXPECT_FALSE(overridden["planner_params"].contains("motion"));
+}
+
+// A bare A* key is an alias: --set alpha=1 is --set astar.alpha=1, so a study given either one
+// resumes in the other's folder, and both fly the same runs.
+TEST_F(Study, ABareAstarKeyIsTheSameStudyAsItsPrefixedName) {
+  const std::string grid =
+      " --planners astar-conservative --scenarios 2 --fields 500 --uavs 4 --no-report --jobs 2";
+  ASSERT_EQ(run("study --set alpha=1" + grid + " --out " + quoted(path("bare"))).status, 0);
+  const CliResult again =
+      run("study --set astar.alpha=1" + grid + " --out " + quoted(path("bare")));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("0 to do"), std::string::npos) << again.err;
+  ASSERT_EQ(run("study --set astar.alpha=1" + grid + " --out " + quoted(path("named"))).status, 0);
+  expect_same_results(path("bare"), path("named"));
+  ASSERT_EQ(run("study" + grid + " --out " + quoted(path("default"))).status, 0);
+  EXPECT_NE(read_all(fs::path(path("bare")) / "uavs.csv"),
+            read_all(fs::path(path("default")) / "uavs.csv"));
 }
 
 TEST_F(Study, RunningAgainSkipsFinishedRuns) {

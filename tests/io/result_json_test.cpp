@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <string>
+
+#include "core/error.hpp"
+#include "sim/metric_columns.hpp"
 
 namespace uavca {
 namespace {
@@ -80,6 +84,86 @@ TEST(MetricsToJson, MissingValuesAreNullNotSentinels) {
   EXPECT_EQ(j["crash_rule"], "cell");
   // The output is valid JSON (no inf or nan tokens).
   EXPECT_TRUE(nlohmann::json::accept(j.dump()));
+}
+
+// The JSON is read back by the same schema it is written by: every column of every run and UAV
+// comes back as it was, compared column by column through the schema's own getters and, for a
+// few, against values written here by hand.
+TEST(MetricsFromJson, ReadsBackEveryColumnOfTheSchema) {
+  RunMetrics m = sample_metrics();
+  m.crash_rule = CrashRule::kSampled;
+  m.time_to_complete_s_mean = 77.5;
+  m.duration_s = 120.0;
+  m.plan_time_ms_max = 2.5;
+  m.nodes_expanded.reset();
+  m.policy_work = 99;
+  m.policy_work_unit = "half-planes";
+  m.boundary_clamps = 6;
+  UavOutcome v;
+  v.id = "u1";
+  v.cooperative = false;
+  v.completed = true;
+  v.completion_time_s = 80.25;
+  v.waypoints_reached = 3;
+  v.waypoints_total = 3;
+  v.distance_flown_m = 410.5;
+  v.straight_length_m = 400.0;
+  v.deviation_ratio = 1.02625;
+  v.planner_calls = 12;
+  v.fallbacks = 1;
+  v.waypoint_passes = {{10.0, 1.5}, {20.0, 0.25}};
+  m.uavs.push_back(v);
+
+  const RunMetrics back = metrics_from_json(metrics_to_json(m));
+  EXPECT_EQ(back.planner, m.planner);
+  for (const auto& c : run_metric_columns()) {
+    EXPECT_EQ(c.value(back), c.value(m)) << c.name;
+  }
+  ASSERT_EQ(back.uavs.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (const auto& c : uav_metric_columns()) {
+      EXPECT_EQ(c.value(back.uavs[i]), c.value(m.uavs[i])) << c.name << " of UAV " << i;
+    }
+  }
+  EXPECT_EQ(back.crash_rule, CrashRule::kSampled);
+  EXPECT_EQ(back.nodes_expanded, std::nullopt);
+  EXPECT_EQ(back.policy_work, 99);
+  EXPECT_FALSE(back.uavs[1].cooperative);
+  EXPECT_EQ(back.uavs[1].completion_time_s, 80.25);
+  EXPECT_EQ(back.uavs[1].waypoint_passes.size(), 2u);
+  EXPECT_EQ(back.crash_events.size(), 1u);
+  // One UAV: no separation, which is null in the JSON and infinite again once read.
+  RunMetrics lone;
+  lone.min_separation_m = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(metrics_from_json(metrics_to_json(lone)).min_separation_m,
+            std::numeric_limits<double>::infinity());
+}
+
+TEST(MetricsFromJson, AMissingKeyOrANullWhereNoneMayBeIsMalformed) {
+  const nlohmann::json good = metrics_to_json(sample_metrics());
+  const auto message_of = [](const nlohmann::json& j) -> std::string {
+    try {
+      (void)metrics_from_json(j);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  nlohmann::json missing = good;
+  missing.erase("conflicts");
+  EXPECT_NE(message_of(missing).find("conflicts"), std::string::npos) << message_of(missing);
+  nlohmann::json null_count = good;
+  null_count["crashes"] = nullptr;
+  EXPECT_NE(message_of(null_count).find("crashes"), std::string::npos) << message_of(null_count);
+  nlohmann::json bad_rule = good;
+  bad_rule["crash_rule"] = "nearby";
+  EXPECT_NE(message_of(bad_rule).find("nearby"), std::string::npos) << message_of(bad_rule);
+  nlohmann::json null_id = good;
+  null_id["uavs"][0]["id"] = nullptr;
+  EXPECT_NE(message_of(null_id).find("id"), std::string::npos) << message_of(null_id);
+  nlohmann::json null_mean = good;  // optional: null is fine
+  null_mean["deviation_ratio_mean"] = nullptr;
+  EXPECT_EQ(message_of(null_mean), "(accepted)");
 }
 
 }  // namespace

@@ -90,7 +90,7 @@ TEST(Registry, ParametersOfEachPlanner) {
   for (const char* n : {"alpha", "beta", "lambda_cells", "approach_gain", "retreat_gain",
                         "behind_gain", "right_of_way_gain", "danger_model", "danger_radius_cells",
                         "danger_clearance_m", "node_budget"}) {
-    EXPECT_TRUE(cons_names.count(n)) << n;
+    EXPECT_TRUE(cons_names.count(std::string("astar.") + n)) << n;
   }
   EXPECT_FALSE(cons.accepts("aggressive_k"));
 
@@ -98,7 +98,7 @@ TEST(Registry, ParametersOfEachPlanner) {
   const std::set<std::string> aggr_names = param_names(aggr);
   for (const char* n : {"aggressive_k", "danger_model", "danger_radius_cells", "danger_clearance_m",
                         "node_budget"}) {
-    EXPECT_TRUE(aggr_names.count(n)) << n;
+    EXPECT_TRUE(aggr_names.count(std::string("astar.") + n)) << n;
   }
   for (const char* n : {"alpha", "beta", "lambda_cells", "approach_gain"}) {
     EXPECT_FALSE(aggr.accepts(n)) << n;
@@ -111,10 +111,66 @@ TEST(Registry, ParametersOfEachPlanner) {
     }
     return std::string("(missing)");
   };
-  EXPECT_EQ(value_of(cons, "alpha"), "5");
-  EXPECT_EQ(value_of(cons, "beta"), "1");
-  EXPECT_GE(std::stoi(value_of(cons, "node_budget")), 1);
-  EXPECT_EQ(value_of(aggr, "aggressive_k"), "1");
+  EXPECT_EQ(value_of(cons, "astar.alpha"), "5");
+  EXPECT_EQ(value_of(cons, "astar.beta"), "1");
+  EXPECT_GE(std::stoi(value_of(cons, "astar.node_budget")), 1);
+  EXPECT_EQ(value_of(aggr, "astar.aggressive_k"), "1");
+}
+
+// Every key names its planner (SPEC 8's one --set list for a study of many planners): each is
+// `<prefix>.<name>`, and a prefix is the planner's own or, for the planners built on the thesis's
+// search, `astar.`.
+TEST(Registry, EveryKeyIsPrefixedWithItsPlanner) {
+  for (const auto& e : planner_registry()) {
+    const bool astar = e.name.starts_with("astar-");
+    for (const auto& p : e.params) {
+      const bool prefixed = p.name.starts_with(e.name + ".") ||
+                            (astar && p.name.starts_with("astar.")) ||
+                            (e.name == "astar-adaptive" && p.name.starts_with("adaptive."));
+      EXPECT_TRUE(prefixed) << e.name << ": " << p.name;
+    }
+  }
+}
+
+// The bare A* keys of earlier versions (`alpha`, `node_budget`) still work, as aliases of the
+// prefixed ones: the same planner either way, listed, and named canonically wherever a study
+// records them.
+TEST(Registry, TheBareAstarKeysAreAliasesOfThePrefixedOnes) {
+  EXPECT_EQ(canonical_planner_key("alpha"), "astar.alpha");
+  EXPECT_EQ(canonical_planner_key("node_budget"), "astar.node_budget");
+  EXPECT_EQ(canonical_planner_key("aggressive_k"), "astar.aggressive_k");
+  EXPECT_EQ(canonical_planner_key("astar.alpha"), "astar.alpha");
+  EXPECT_EQ(canonical_planner_key("dijkstra.node_budget"), "dijkstra.node_budget");
+  EXPECT_EQ(canonical_planner_key("apf.influence_m"), "apf.influence_m");
+  EXPECT_EQ(canonical_planner_key("lookahead_s"), "lookahead_s");  // not a planner's
+  EXPECT_EQ(canonical_planner_overrides(std::vector<ParamOverride>{{"beta", "2"}}).front().key,
+            "astar.beta");
+
+  for (const char* name : {"astar-conservative", "astar-aggressive", "astar-adaptive"}) {
+    const PlannerEntry& e = *find_planner(name);
+    ASSERT_FALSE(e.aliases.empty()) << name;
+    for (const auto& [alias, canonical] : e.aliases) {
+      EXPECT_EQ("astar." + alias, canonical);
+      EXPECT_TRUE(e.accepts(alias)) << name << ": " << alias;
+      EXPECT_TRUE(e.accepts(canonical)) << name << ": " << canonical;
+    }
+  }
+  // Dijkstra's keys are its own: A*'s bare node_budget is A*'s, not Dijkstra's.
+  EXPECT_TRUE(find_planner("dijkstra")->aliases.empty());
+  EXPECT_FALSE(find_planner("dijkstra")->accepts("node_budget"));
+
+  // Set by either name, the planner is the same: a budget of one node exhausts it.
+  const Field field{500.0, 5.0};
+  PlanRequest r;
+  r.field = &field;
+  r.own = {{102.5, 252.5}, 0.5 * kPi};
+  r.own_velocity_mps = {5.0, 0.0};
+  r.goal_m = {402.5, 402.5};
+  for (const char* key : {"node_budget", "astar.node_budget"}) {
+    const std::vector<ParamOverride> o{{key, "1"}};
+    auto planner = find_planner("astar-conservative")->configure(o)();
+    EXPECT_EQ(planner.path_planner()->plan(r).status, PlanStatus::kBudgetExhausted) << key;
+  }
 }
 
 TEST(Registry, ConfigureMakesAFreshPlannerPerCall) {
@@ -201,7 +257,8 @@ TEST(Registry, TheComparisonPlannersAreRegistered) {
   EXPECT_FALSE(find_planner("apf")->accepts("dsas.min_leg_m"));
   // The adaptive planner takes its threshold and both heuristics' parameters.
   const PlannerEntry& adaptive = *find_planner("astar-adaptive");
-  for (const char* key : {"adaptive.density_threshold_per_km2", "alpha", "aggressive_k"}) {
+  for (const char* key :
+       {"adaptive.density_threshold_per_km2", "astar.alpha", "alpha", "astar.aggressive_k"}) {
     EXPECT_TRUE(adaptive.accepts(key)) << key;
   }
 }

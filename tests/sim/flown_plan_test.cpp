@@ -29,10 +29,10 @@ using testing_support::kThesisField;
 
 // The farthest the UAV strays from its plan while flying it, over random plans with intruders
 // on its way: it flies the plan by pursuit until within the acceptance radius of the plan's end.
-double worst_straying_m(int motion, HeuristicKind kind) {
+double worst_straying_m(Motion motion, HeuristicKind kind) {
   AstarParams params;
   params.motion = motion;
-  params.danger_model = 1;
+  params.danger_model = DangerModel::kSwept;
   params.node_budget = 20000;
   AstarPlanner planner(kind, params);
   const SimParams sim;
@@ -79,8 +79,8 @@ double worst_straying_m(int motion, HeuristicKind kind) {
 TEST(FlownPlan, TheFlyableFormIsFlownWithinTheSweptMargin) {
   const double margin_m = AstarParams{}.danger_clearance_m - SimParams{}.crash_distance_m;
   for (const HeuristicKind kind : {HeuristicKind::kConservative, HeuristicKind::kAggressive}) {
-    const double flyable = worst_straying_m(1, kind);
-    const double grid = worst_straying_m(0, kind);
+    const double flyable = worst_straying_m(Motion::kFlyable, kind);
+    const double grid = worst_straying_m(Motion::kGrid, kind);
     std::printf("worst straying from the plan: flyable %.2f m, grid %.2f m\n", flyable, grid);
     EXPECT_LT(flyable, margin_m);
     // The grid form's corners and its start from the cell's centre are not flown as planned.

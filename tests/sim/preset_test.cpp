@@ -22,7 +22,7 @@ TEST(Preset, ThesisIsTheDefault) {
   EXPECT_EQ(p.sim.step_s, 1.0);
   EXPECT_EQ(p.sim.acceptance_radius_m, 10.0);
   EXPECT_NEAR(p.sim.crash_distance_m, 3 * 1.37, 1e-12);
-  EXPECT_EQ(p.sim.crash(), CrashRule::kDistance);
+  EXPECT_EQ(p.sim.crash_rule, CrashRule::kDistance);
   EXPECT_EQ(p.detect.lookahead_s, 35.0);
   EXPECT_EQ(p.generator.leg_m, 50.0);
   EXPECT_EQ(p.generator.waypoints_per_uav, 4);
@@ -68,7 +68,7 @@ TEST(Preset, ApplyRoutesEachKeyToItsStruct) {
   EXPECT_TRUE(p.apply({"leg_m", "40"}));
   EXPECT_EQ(p.generator.leg_m, 40.0);
   EXPECT_TRUE(p.apply({"crash_rule", "cell"}));
-  EXPECT_EQ(p.sim.crash(), CrashRule::kCell);
+  EXPECT_EQ(p.sim.crash_rule, CrashRule::kCell);
   EXPECT_FALSE(p.apply({"alpha", "3"}));  // a planner's parameter, not the preset's
   EXPECT_FALSE(p.apply({"no_such_key", "3"}));
 }
@@ -122,8 +122,8 @@ TEST(Preset, AuburnIsTheTestBedsRules) {
   EXPECT_EQ(p.world.max_turn_rate_dps, 22.5);
   EXPECT_EQ(p.sim.tick_s, 1.0);  // 1 Hz updates
   EXPECT_EQ(p.sim.step_s, 1.0);
-  EXPECT_EQ(p.sim.tick_kinematics(), TickKinematics::kTestbed);  // its own update, in lat/lon
-  EXPECT_EQ(p.sim.separation_model(), Separation::kHaversine);
+  EXPECT_EQ(p.sim.kinematics, TickKinematics::kTestbed);  // its own update, in lat/lon
+  EXPECT_EQ(p.sim.separation, Separation::kHaversine);
   EXPECT_TRUE(p.sim.reach_all);
   EXPECT_TRUE(p.sim.testbed_int_abs);
   EXPECT_TRUE(p.sim.testbed_literal_step);
@@ -132,7 +132,7 @@ TEST(Preset, AuburnIsTheTestBedsRules) {
   EXPECT_TRUE(p.sim.radius_only_reach);
   EXPECT_EQ(p.detect.conflict_distance_m, 24.0);
   EXPECT_EQ(p.sim.crash_distance_m, 12.0);
-  EXPECT_EQ(p.sim.crash(), CrashRule::kSampled);
+  EXPECT_EQ(p.sim.crash_rule, CrashRule::kSampled);
   EXPECT_EQ(p.sim.max_time_s, 600.0);
   EXPECT_GT(p.sim.path_lookahead_m, p.world.speed_mps * p.sim.tick_s);
 }

@@ -88,7 +88,7 @@ inline void check_trace(const Scenario& s, const Preset& preset, const RunOutput
     const bool ends_crashed = own.back().phase == UavPhase::kCrashed;
     EXPECT_EQ(ends_crashed, out.metrics.uavs[i].crashed) << s.uavs[i].id;
     crashed += ends_crashed;
-    if (preset.sim.crash() != CrashRule::kDistance || own.size() < 2) continue;
+    if (preset.sim.crash_rule != CrashRule::kDistance || own.size() < 2) continue;
     const std::size_t k = own.size() - 1;
     double closest = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < t.samples.size(); ++j) {

@@ -24,7 +24,7 @@ class WorldStepByStep : public ::testing::TestWithParam<Case> {};
 TEST_P(WorldStepByStep, IsSimulatesRunStepForStep) {
   const auto& [planner, rule] = GetParam();
   Preset preset;
-  preset.sim.crash_rule = int(rule);
+  preset.sim.crash_rule = rule;
   const Scenario s =
       generate_scenario({500.0, 5.0}, {5.0, deg_to_rad(22.0)}, 16, 3, preset.generator);
   const PlannerFactory factory = find_planner(planner)->configure({});

@@ -115,6 +115,43 @@ TEST(StudyResume, AStoreOfOtherSettingsRefusesTheStudy) {
       InputError);
 }
 
+// A store written when the A* keys were bare (`alpha`, `motion`: the compare preset's defaults
+// and --set's keys as earlier versions recorded them) resumes: its settings read as this
+// version's once its keys are named as they are now. Other values still refuse it.
+TEST(StudySettings, AStoreWrittenWithTheBareAstarKeysResumes) {
+  const StudySpec spec = tiny_grid();
+  const Preset preset = preset_by_name("compare");
+  Preset bare = preset;
+  for (ParamOverride& d : bare.planner_defaults) {
+    if (d.key.starts_with("astar.")) d.key = d.key.substr(6);
+  }
+  ASSERT_NE(bare.planner_defaults.front().key, preset.planner_defaults.front().key);
+  const std::string ours = study_settings_json(spec, preset, {{"astar.alpha", "4"}});
+  const std::string stored = study_settings_json(spec, bare, {{"alpha", "4"}});
+  ASSERT_NE(ours, stored);
+  EXPECT_NE(stored.find("\"motion\":\"flyable\""), std::string::npos) << stored;
+
+  EXPECT_EQ(settings_for_store(ours, stored, canonical_planner_key), stored);
+  EXPECT_EQ(settings_for_store(ours, "", canonical_planner_key), ours);  // a new store
+  EXPECT_EQ(settings_for_store(ours, ours, canonical_planner_key), ours);
+  // Another value, or no renaming at all, is another study: ours, which the store refuses.
+  const std::string other = study_settings_json(spec, bare, {{"alpha", "5"}});
+  EXPECT_EQ(settings_for_store(ours, other, canonical_planner_key), ours);
+  const auto same_name = [](std::string_view key) { return std::string(key); };
+  EXPECT_EQ(settings_for_store(ours, stored, same_name), ours);
+  EXPECT_EQ(settings_for_store(ours, "{not json", canonical_planner_key), ours);
+
+  MemoryStore store;
+  const StudyPlan first = plan_study(spec, {}, stored, store);
+  fly(first, first.pending, spec, preset, 1, store);
+  const StudyPlan again =
+      plan_study(spec, {}, settings_for_store(ours, stored, canonical_planner_key), store);
+  EXPECT_TRUE(again.pending.empty());
+  EXPECT_THROW(
+      (void)plan_study(spec, {}, settings_for_store(ours, other, canonical_planner_key), store),
+      InputError);
+}
+
 TEST(StudySettings, CoursesReplaceTheSeedWithTheirDigests) {
   StudySpec spec = tiny_grid();
   const Preset preset = preset_by_name("thesis");

@@ -15,10 +15,10 @@ struct ApfParams {
   // it at the conflict distance: the intruder wins inside the conflict distance, the goal
   // outside half the influence distance.
   double eta_m3 = 2.5e5;
-  // unit (0) or linear (1) attraction; see AttractionKind. Unit: a constant-speed UAV gains
+  // unit or linear attraction; see AttractionKind. Unit: a constant-speed UAV gains
   // nothing from a pull that grows with the distance (Khatib's linear well is for stopping at
   // the goal), and a unit pull keeps eta's balance point the same on every leg.
-  int attraction = 0;
+  AttractionKind attraction = AttractionKind::kUnit;
   double attraction_gain = 1.0;  // |F| with unit attraction; per metre with linear
   // The intruder's repulsion is taken at the pair's closest approach within this horizon, both
   // flying on as they fly now (0: Khatib's present positions). A fixed-wing UAV cannot brake
@@ -34,7 +34,6 @@ struct ApfParams {
   // within noise.
   double right_bias = 0.8;
 
-  [[nodiscard]] AttractionKind attraction_kind() const { return AttractionKind(attraction); }
   [[nodiscard]] static const ParamTable<ApfParams>& table();
 };
 

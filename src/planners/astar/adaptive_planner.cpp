@@ -2,16 +2,6 @@
 
 namespace uavca {
 
-const ParamTable<AdaptiveParams>& AdaptiveParams::table() {
-  static const auto t = [] {
-    ParamTable<AdaptiveParams> p;
-    p.real("adaptive.density_threshold_per_km2", &AdaptiveParams::density_threshold_per_km2,
-           "1/km^2", 0, 1e6, "traffic density from which the conservative heuristic plans");
-    return p;
-  }();
-  return t;
-}
-
 AdaptivePlanner::AdaptivePlanner(const AdaptiveParams& params)
     : threshold_(params.density_threshold_per_km2),
       aggressive_(HeuristicKind::kAggressive, params.astar),

@@ -3,18 +3,10 @@
 // sparse enough for it to be reliable, the conservative one where it is not. The thesis finds
 // the aggressive A* reliable below about 8 UAVs per km^2; above that it loses UAVs the
 // conservative one keeps.
+#include "planners/astar/adaptive_params.hpp"
 #include "planners/astar/astar_planner.hpp"
 
 namespace uavca {
-
-struct AdaptiveParams {
-  // Traffic density (airborne UAVs per km^2 of the field) at and above which the conservative
-  // heuristic plans.
-  double density_threshold_per_km2 = 8.0;
-  AstarParams astar;  // both heuristics' parameters, as the two A* planners take them
-
-  [[nodiscard]] static const ParamTable<AdaptiveParams>& table();
-};
 
 class AdaptivePlanner final : public PathPlanner {
  public:

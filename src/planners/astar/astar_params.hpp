@@ -3,6 +3,7 @@
 // (alpha:beta about 5:1 for the conservative heuristic, about 1:1 for the aggressive one,
 // thesis ch. 5); the sign-test gains and lambda are ours, written down here.
 #include <cstddef>
+#include <string_view>
 
 #include "core/params.hpp"
 
@@ -11,8 +12,15 @@ namespace uavca {
 // The thesis's two heuristics, and none: with kZero the search is Dijkstra's algorithm on the
 // same space-time grid (thesis 2.5.1), the baseline that shows what a heuristic buys.
 enum class HeuristicKind { kConservative, kAggressive, kZero };
-// The `motion` parameter's forms, in its order.
+// How the search moves (astar.motion), which dangerous grids it keeps (astar.danger_model,
+// planners/astar/danger_grid.hpp), and whether the flyable form keeps the rules of the air.
 enum class Motion { kGrid, kFlyable };
+enum class DangerModel { kCell, kSwept };
+enum class RulesOfTheAir { kOff, kOn };
+
+// The A* planners' keys are `astar.alpha`, `astar.node_budget`, ...; the registry keeps the
+// bare names of earlier versions (`alpha`) working as aliases.
+inline constexpr std::string_view kAstarPrefix = "astar.";
 
 struct AstarParams {
   // Conservative heuristic, Eq. 3.4.
@@ -68,19 +76,19 @@ struct AstarParams {
   // The flyable form's rules of the air in Eq. 3.5 (see aggressive_heuristic): as much as the
   // whole reach, so that passing on the wrong side never buys more distance than it costs.
   double aggressive_right_of_way_cells = 12.0;
-  // How the search moves (planners/astar/astar_planner.cpp): 0 = `grid`, the thesis's (from the
-  // UAV's cell, 8 headings, one cell a move, a 45 degree turn at most); 1 = `flyable`, from the
+  // How the search moves (planners/astar/astar_planner.cpp): `grid`, the thesis's (from the
+  // UAV's cell, 8 headings, one cell a move, a 45 degree turn at most); `flyable`, from the
   // UAV's own position and heading, each move one decision step of flight, straight or turning
   // at the turn-rate limit: what the UAV's kinematics fly, so a plan is flyable as planned.
-  int motion = 0;
-  // The flyable form's rules of the air (planners/astar/right_of_way.hpp): 0 = off, every
-  // intruder only kept clear of by the thesis's factors; 1 = on. Off until their effect on the
+  Motion motion = Motion::kGrid;
+  // The flyable form's rules of the air (planners/astar/right_of_way.hpp): off, every intruder
+  // only kept clear of by the thesis's factors; or on. Off until their effect on the
   // aggressive search in dense traffic is understood: among 16 UAVs in 500 m its deviation
   // ratio rises from 1.33 to 3.97 under them (the conservative one's falls, 2.42 to 1.97).
-  int rules_of_the_air = 0;
-  // Which dangerous grids (planners/astar/danger_grid.hpp): 0 = `cell`, the thesis's (the
-  // predicted cell at the arrival step, and swaps); 1 = `swept`, every moment of every move.
-  int danger_model = 0;
+  RulesOfTheAir rules_of_the_air = RulesOfTheAir::kOff;
+  // Which dangerous grids (planners/astar/danger_grid.hpp): `cell`, the thesis's (the predicted
+  // cell at the arrival step, and swaps); `swept`, every moment of every move.
+  DangerModel danger_model = DangerModel::kCell;
   // The cell rule: cells within this Chebyshev distance of an intruder's predicted cell are
   // blocked (0 = the intruder's own cell, as the thesis).
   int danger_radius_cells = 0;
@@ -103,7 +111,12 @@ struct AstarParams {
   int shot_every_steps = 4;
   int shot_after_nodes = 750;
 
+  // The keys of `kind`'s search, each prefixed with kAstarPrefix: its heuristic's weights, the
+  // search's (search_table) and the rules of the air.
   [[nodiscard]] static const ParamTable<AstarParams>& table(HeuristicKind kind);
+  // How the space-time search moves, which dangerous grids it keeps and its budget, unprefixed:
+  // what every planner built on this search takes, under its own prefix (`dijkstra.`).
+  [[nodiscard]] static const ParamTable<AstarParams>& search_table();
 };
 
 }  // namespace uavca

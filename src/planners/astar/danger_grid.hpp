@@ -14,11 +14,10 @@
 #include <vector>
 
 #include "detect/cpa.hpp"
+#include "planners/astar/astar_params.hpp"
 #include "world/field.hpp"
 
 namespace uavca {
-
-enum class DangerModel { kCell, kSwept };
 
 struct DangerRule {
   DangerModel model = DangerModel::kCell;

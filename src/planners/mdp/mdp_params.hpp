@@ -63,7 +63,7 @@ struct MdpParams {
   // Sum: without the right-of-way weighting below, a ring of 8 UAVs meeting in the middle all
   // crash with min (against the worst intruder of the ring every turn is worse than straight on)
   // and all survive with sum; with it both survive, sum a little farther apart.
-  int fusion = int(FusionRule::kSum);
+  FusionRule fusion = FusionRule::kSum;
   // The route (mdp_planner.hpp): cost per step and per radian that the heading is off the
   // bearing to the goal, so that a UAV that has turned away turns back as soon as the intruders
   // let it. Over generated thesis scenarios (500 m field; seeds 1-30 with 16 UAVs, 1-10 with
@@ -83,7 +83,6 @@ struct MdpParams {
   // 26 m, 0: 12 m) and gave a mean deviation ratio of 1.42 (0.5: 1.56, 0: 1.77).
   double right_of_way = 0.8;
 
-  [[nodiscard]] FusionRule fusion_rule() const { return FusionRule(fusion); }
   // Throws InputError, naming the key, for a value out of range or a grid that does not fit.
   void validate() const;
   [[nodiscard]] static const ParamTable<MdpParams>& table();

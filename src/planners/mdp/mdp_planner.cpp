@@ -122,7 +122,7 @@ MdpDecision mdp_decide(const Policy& policy, const MdpParams& params, const Poli
 
   MdpDecision d;
   d.intruders_on_grid = int(per_intruder.size());
-  d.score = fuse_safety(per_intruder, params.fusion_rule());
+  d.score = fuse_safety(per_intruder, params.fusion);
   for (int m = 0; m < kMdpManoeuvreCount; ++m) {
     d.score[m] += -params.turn_cost * std::abs(turns[m]) / model_turn +
                   params.discount * route_value(bearing - turns[m], model_turn, params);

@@ -108,7 +108,7 @@ class Builder {
         p_.add_row(0.0, 0.0, {{x, 1.0}, {cols.x[ks - 1], -1.0}, {vx, -dt}});
         p_.add_row(0.0, 0.0, {{y, 1.0}, {cols.y[ks - 1], -1.0}, {vy, -dt}});
       }
-      const bool windowed = params_.speed_model == int(SpeedModel::kWindow);
+      const bool windowed = params_.speed_model == SpeedModel::kWindow;
       const Vec2 ref = windowed && reference != nullptr && ks < reference->size()
                            ? unit_or((*reference)[ks], heading)
                            : heading;
@@ -128,7 +128,7 @@ class Builder {
       }
       // 4) minimum speed: v_k on a face the heading can have reached by now, or near the
       // reference heading
-      if (params_.speed_model == int(SpeedModel::kFaces)) {
+      if (params_.speed_model == SpeedModel::kFaces) {
         add_face_selection(vx, vy, normals, speed_face, speed, turn_per_step * (k + 1));
       } else if (windowed) {
         p_.add_row(window_floor, kNoBound, {{vx, ref.x}, {vy, ref.y}});

@@ -50,9 +50,9 @@ JointPlan solve_joint(std::span<const MilpAgent> agents, std::span<const Track> 
   const auto started = std::chrono::steady_clock::now();
   // The windows are laid around the start's headings, so the start is chosen in the model
   // without them (its other rows are the same).
-  const bool window = params.speed_model == int(SpeedModel::kWindow);
+  const bool window = params.speed_model == SpeedModel::kWindow;
   MilpParams unwindowed = params;
-  if (window) unwindowed.speed_model = int(SpeedModel::kNone);
+  if (window) unwindowed.speed_model = SpeedModel::kNone;
   HorizonModel model = build_horizon_model(agents, intruders, field, unwindowed);
   const std::vector<Flight> start = best_start(model, agents, params);
   if (window) model = build_horizon_model(agents, intruders, field, params, start);

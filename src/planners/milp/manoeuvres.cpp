@@ -27,7 +27,7 @@ std::vector<Flight> candidate_manoeuvres(const MilpAgent& agent, const MilpParam
   const Vec2 heading = norm_v > 1e-9 ? agent.velocity_mps / norm_v : Vec2{0, 1};
   const double start = std::atan2(heading.y, heading.x);  // counter-clockwise from east
   const double per_step = kRateShare * agent.spec.max_turn_rate_rad_s * params.dt_s;
-  const bool on_faces = params.speed_model == int(SpeedModel::kFaces);
+  const bool on_faces = params.speed_model == SpeedModel::kFaces;
 
   // The inner circle of the speed polygon: any heading fits at this speed. With face
   // selection the velocity must lie on the polygon itself, so it is pushed out to the face.

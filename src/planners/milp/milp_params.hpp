@@ -38,7 +38,7 @@ struct MilpParams {
   // says what keeps the planned speed up. Window by default: over the thesis scenarios (seeds
   // 1-20, 4-16 UAVs, both fields) face binaries used up the node budget on almost every call,
   // for 4 to 8 times the solve time (6.5 ms against 0.7-1.6 ms) and the same survival.
-  int speed_model = int(SpeedModel::kWindow);
+  SpeedModel speed_model = SpeedModel::kWindow;
   // The window's half-width: a velocity stays within it of its reference heading, so its speed
   // is at least speed cos(window) (0.87 speed at 30 deg).
   double window_deg = 30.0;

@@ -120,7 +120,7 @@ TEST(ApfParams, OutOfRangeValuesAreRejected) {
   EXPECT_THROW(t.set(p, "apf.attraction", "quadratic"), InputError);
   EXPECT_THROW(t.set(p, "influence_m", "50"), InputError);  // the prefix is part of the name
   t.set(p, "apf.attraction", "linear");
-  EXPECT_EQ(p.attraction_kind(), AttractionKind::kLinear);
+  EXPECT_EQ(p.attraction, AttractionKind::kLinear);
   t.set(p, "apf.influence_m", "80");
   EXPECT_EQ(p.influence_m, 80.0);
   for (const ParamInfo& info : t.describe(ApfParams{})) {
@@ -132,7 +132,7 @@ TEST(ApfParams, OutOfRangeValuesAreRejected) {
   bad.influence_m = -5.0;
   EXPECT_THROW(ApfPlanner{bad}, InputError);
   ApfParams bad_choice;
-  bad_choice.attraction = 7;
+  bad_choice.attraction = AttractionKind(7);  // no such enumerator
   EXPECT_THROW(ApfPlanner{bad_choice}, InputError);
   EXPECT_NO_THROW(ApfPlanner{ApfParams{}});
 }

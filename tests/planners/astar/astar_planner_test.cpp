@@ -291,10 +291,10 @@ Encounter random_encounter(Rng& rng, double clear_m) {
 // every prediction; the thesis's cell rule, on the same draws, does not.
 TEST_P(AstarBothHeuristics, SweptPlansKeepTheClearanceFromEveryPrediction) {
   AstarParams swept = ample_budget();
-  swept.danger_model = int(DangerModel::kSwept);
+  swept.danger_model = DangerModel::kSwept;
   swept.node_budget = 20000;
   AstarParams cell = swept;
-  cell.danger_model = int(DangerModel::kCell);
+  cell.danger_model = DangerModel::kCell;
   AstarPlanner swept_planner(GetParam(), swept), cell_planner(GetParam(), cell);
   Rng rng(7);
   int planned = 0;
@@ -334,19 +334,20 @@ TEST_P(AstarBothHeuristics, HandBuiltEncountersKeepTheClearanceInBothSweptForms)
       // Off the cell centres, and crossing at an angle.
       {{101.0, 248.7}, 1.3, {330.0, 290.0}, {{{250.0, 120.0}, {-1.5, 4.77}}}},
   };
-  for (const int motion : {0, 1}) {
+  for (const Motion motion : {Motion::kGrid, Motion::kFlyable}) {
     AstarParams params = ample_budget();
-    params.danger_model = int(DangerModel::kSwept);
+    params.danger_model = DangerModel::kSwept;
     params.motion = motion;
     AstarPlanner planner(GetParam(), params);
     for (std::size_t e = 0; e < std::size(encounters); ++e) {
       const PlanRequest r = request_of(encounters[e]);
       const PlanResult plan = planner.plan(r);
-      ASSERT_EQ(plan.status, PlanStatus::kPlanned) << "motion " << motion << ", encounter " << e;
+      ASSERT_EQ(plan.status, PlanStatus::kPlanned)
+          << "motion " << int(motion) << ", encounter " << e;
       EXPECT_EQ(plan.path_m.back(), encounters[e].goal_m);
       EXPECT_GE(least_distance_along(r, plan, encounters[e].intruders[0]),
                 params.danger_clearance_m - 0.1)
-          << "motion " << motion << ", encounter " << e;
+          << "motion " << int(motion) << ", encounter " << e;
     }
   }
 }
@@ -360,8 +361,8 @@ TEST_P(AstarBothHeuristics, HandBuiltEncountersKeepTheClearanceInBothSweptForms)
 // arcs the UAV flies).
 TEST_P(AstarBothHeuristics, FlyablePlansTurnAsTheUavCanAndKeepTheClearance) {
   AstarParams flyable = ample_budget();
-  flyable.motion = 1;
-  flyable.danger_model = int(DangerModel::kSwept);
+  flyable.motion = Motion::kFlyable;
+  flyable.danger_model = DangerModel::kSwept;
   flyable.node_budget = 20000;
   AstarPlanner planner(GetParam(), flyable);
   Rng rng(11);
@@ -421,7 +422,7 @@ TEST_P(AstarBothHeuristics, FlyablePlansTurnAsTheUavCanAndKeepTheClearance) {
 // the cell's centre it would pass 8.6 m: the first move must be judged from the UAV's position.
 TEST_P(AstarBothHeuristics, TheSweptRuleJudgesTheFirstMoveFromWhereTheUavIs) {
   AstarParams swept = ample_budget();
-  swept.danger_model = int(DangerModel::kSwept);
+  swept.danger_model = DangerModel::kSwept;
   AstarPlanner planner(GetParam(), swept);
   const Encounter s{{100.3, 250.3}, 0.5 * kPi, {200.0, 250.3}, {{{99.5, 241.5}, {0.0, 5.0}}}};
   const Vec2 east = kThesisField.center_of({21, 50});

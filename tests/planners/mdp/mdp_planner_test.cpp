@@ -104,7 +104,7 @@ TEST(MdpDecide, FusesIntrudersByTheDocumentedRule) {
   const PolicyRequest r = request_at({{250, 250}, kEast}, {450, 300}, intruders);
   for (const FusionRule rule : {FusionRule::kSum, FusionRule::kMin}) {
     MdpParams p;
-    p.fusion = int(rule);
+    p.fusion = rule;
     const MdpDecision d = mdp_decide(policy, p, r);
     EXPECT_EQ(d.intruders_on_grid, 2);
     const double model_turn = model.action_turn_rad(MdpAction::kRight);

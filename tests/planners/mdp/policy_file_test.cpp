@@ -109,7 +109,7 @@ TEST_F(PolicyFile, NamesTheModelParametersThatDiffer) {
   EXPECT_EQ(e.find("mdp.spacing_m"), std::string::npos) << e;
   // The online parameters are not the model's: a policy serves any of them.
   MdpParams online = params_;
-  online.fusion = int(FusionRule::kMin);
+  online.fusion = FusionRule::kMin;
   online.route_cost = 3.0;
   EXPECT_EQ(encode_policy(decode_policy(bytes_, online, "f")), bytes_);
   EXPECT_EQ(policy_cache_name(online), policy_cache_name(params_));

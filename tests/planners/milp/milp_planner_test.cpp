@@ -41,7 +41,7 @@ MilpParams one_second_steps(SpeedModel speed_model) {
   MilpParams p = by_nodes();
   p.dt_s = 1.0;
   p.horizon_s = 10.0;
-  p.speed_model = int(speed_model);
+  p.speed_model = speed_model;
   return p;
 }
 
@@ -61,8 +61,8 @@ Solved solve(const std::vector<MilpAgent>& agents, const std::vector<Track>& int
   Solved s;
   // The windows are laid around the candidate that costs least in the model without them.
   MilpParams unwindowed = params;
-  if (params.speed_model == int(SpeedModel::kWindow)) {
-    unwindowed.speed_model = int(SpeedModel::kNone);
+  if (params.speed_model == SpeedModel::kWindow) {
+    unwindowed.speed_model = SpeedModel::kNone;
   }
   const HorizonModel plain = build_horizon_model(agents, intruders, kThesisField, unwindowed);
   double best = kNoBound;
@@ -96,9 +96,9 @@ void expect_flyable(const Solved& s, const MilpAgent& a, const MilpParams& param
   for (std::size_t k = 0; k < flown.size(); ++k) {
     const Vec2 v = flown[k];
     EXPECT_LE(norm(v), speed + kTol) << "step " << k;
-    if (params.speed_model == int(SpeedModel::kFaces)) {
+    if (params.speed_model == SpeedModel::kFaces) {
       EXPECT_GE(norm(v), speed * std::cos(kPi / params.polygon_sides) - kTol) << "step " << k;
-    } else if (params.speed_model == int(SpeedModel::kWindow)) {
+    } else if (params.speed_model == SpeedModel::kWindow) {
       const Vec2 ref = s.start[0][k] / norm(s.start[0][k]);
       EXPECT_GE(dot(v, ref), speed * std::cos(deg_to_rad(params.window_deg)) - kTol)
           << "step " << k;
@@ -203,10 +203,10 @@ TEST(MilpModel, FarIntrudersAddNoDisjunctions) {
 TEST(MilpModel, EveryCandidateManoeuvreIsFlyable) {
   for (const SpeedModel sm : {SpeedModel::kFaces, SpeedModel::kWindow}) {
     MilpParams params;
-    params.speed_model = int(sm);
+    params.speed_model = sm;
     const MilpAgent a = agent({250, 250}, 30, {100, 100});
     MilpParams plain = params;
-    plain.speed_model = int(sm == SpeedModel::kWindow ? SpeedModel::kNone : sm);
+    plain.speed_model = sm == SpeedModel::kWindow ? SpeedModel::kNone : sm;
     const std::vector<MilpAgent> agents{a};
     const HorizonModel m = build_horizon_model(agents, {}, kThesisField, plain);
     const auto candidates = candidate_manoeuvres(a, params);
@@ -305,7 +305,7 @@ TEST(MilpPlanner, SameRequestSamePlan) {
 
 TEST(MilpPlanner, PrintsNothing) {
   MilpParams params = by_nodes();
-  params.speed_model = int(SpeedModel::kFaces);
+  params.speed_model = SpeedModel::kFaces;
   params.node_limit = 20;
   MilpPlanner planner{params};
   const std::vector<Track> intruders{{{150, 200}, {0, 5}}, {{120, 250}, {-5, 0}}};
@@ -330,7 +330,7 @@ TEST(MilpParams, TableChecksNamesAndRanges) {
   table.set(p, "milp.speed_model", "faces");
   EXPECT_EQ(p.steps(), 6);
   EXPECT_TRUE(p.cooperative);
-  EXPECT_EQ(p.speed_model, int(SpeedModel::kFaces));
+  EXPECT_EQ(p.speed_model, SpeedModel::kFaces);
   for (const auto& info : table.describe(MilpParams{})) {
     EXPECT_EQ(info.name.rfind("milp.", 0), 0u) << info.name;
     EXPECT_FALSE(info.doc.empty()) << info.name;
@@ -416,7 +416,7 @@ TEST(MilpEndToEnd, CooperativeAndFaceModelsSurviveHeadOnAndCrossing) {
   MilpParams cooperative = by_nodes();
   cooperative.cooperative = true;
   MilpParams faces = by_nodes();
-  faces.speed_model = int(SpeedModel::kFaces);
+  faces.speed_model = SpeedModel::kFaces;
   faces.node_limit = 20;
   for (const MilpParams& p : {cooperative, faces}) {
     for (const Scenario* s : {&kHeadOn, &kCrossing}) {
