@@ -1,5 +1,6 @@
 #include "study/study_settings.hpp"
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 namespace uavca {
@@ -30,16 +31,23 @@ std::string settings_for_store(const std::string& ours, const std::string& store
                                const std::function<std::string(std::string_view key)>& name_of) {
   if (stored.empty() || stored == ours) return ours;
   const nlohmann::json theirs = nlohmann::json::parse(stored, nullptr, false);
+  nlohmann::json respelt = nlohmann::json::parse(ours);
   if (!theirs.is_object() || !theirs.contains("planner_params") ||
       !theirs["planner_params"].is_object()) {
     return ours;
   }
-  nlohmann::json renamed = theirs;
-  renamed["planner_params"] = nlohmann::json::object();
+  // Each of our planner keys as the store spells the same parameter.
+  std::map<std::string, std::string> their_spelling;
   for (const auto& [key, value] : theirs["planner_params"].items()) {
-    renamed["planner_params"][name_of(key)] = value;
+    their_spelling[name_of(key)] = key;
   }
-  return renamed.dump() == ours ? stored : ours;
+  nlohmann::json planner = nlohmann::json::object();
+  for (const auto& [key, value] : respelt["planner_params"].items()) {
+    const auto spelt = their_spelling.find(key);
+    planner[spelt == their_spelling.end() ? key : spelt->second] = value;
+  }
+  respelt["planner_params"] = planner;
+  return respelt.dump();
 }
 
 }  // namespace uavca

@@ -17,9 +17,10 @@ namespace uavca {
 [[nodiscard]] std::string study_settings_json(const StudySpec& spec, const Preset& preset,
                                               const std::vector<ParamOverride>& planner_overrides);
 
-// The settings to bind a store to: `ours`, or the store's own (`stored`) when they read as ours
-// once its planner parameters are named by `name_of` (the registry's canonical_planner_key): a
-// store written when the A* keys were bare (`alpha`, not `astar.alpha`) resumes as it was.
+// The settings to bind a store to: `ours`, each planner key spelt as the store (`stored`)
+// spells the same parameter, by `name_of` (the registry's canonical_planner_key). A store written
+// when the A* keys were bare (`alpha`, not `astar.alpha`) then resumes as it was, and one of other
+// settings is refused naming the setting that truly differs, not the spelling.
 [[nodiscard]] std::string settings_for_store(
     const std::string& ours, const std::string& stored,
     const std::function<std::string(std::string_view key)>& name_of);

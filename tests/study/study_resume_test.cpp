@@ -134,9 +134,10 @@ TEST(StudySettings, AStoreWrittenWithTheBareAstarKeysResumes) {
   EXPECT_EQ(settings_for_store(ours, stored, canonical_planner_key), stored);
   EXPECT_EQ(settings_for_store(ours, "", canonical_planner_key), ours);  // a new store
   EXPECT_EQ(settings_for_store(ours, ours, canonical_planner_key), ours);
-  // Another value, or no renaming at all, is another study: ours, which the store refuses.
+  // Another value is another study, which the store refuses, naming the value, not the spelling;
+  // without the renaming, the bare keys are other keys.
   const std::string other = study_settings_json(spec, bare, {{"alpha", "5"}});
-  EXPECT_EQ(settings_for_store(ours, other, canonical_planner_key), ours);
+  EXPECT_EQ(settings_for_store(ours, other, canonical_planner_key), stored);
   const auto same_name = [](std::string_view key) { return std::string(key); };
   EXPECT_EQ(settings_for_store(ours, stored, same_name), ours);
   EXPECT_EQ(settings_for_store(ours, "{not json", canonical_planner_key), ours);
@@ -147,8 +148,10 @@ TEST(StudySettings, AStoreWrittenWithTheBareAstarKeysResumes) {
   const StudyPlan again =
       plan_study(spec, {}, settings_for_store(ours, stored, canonical_planner_key), store);
   EXPECT_TRUE(again.pending.empty());
+  MemoryStore of_other;
+  of_other.bind_settings(other);
   EXPECT_THROW(
-      (void)plan_study(spec, {}, settings_for_store(ours, other, canonical_planner_key), store),
+      (void)plan_study(spec, {}, settings_for_store(ours, other, canonical_planner_key), of_other),
       InputError);
 }
 
