@@ -1,4 +1,4 @@
-add_executable(uavca main.cpp run_options.cpp cmd_generate.cpp cmd_simulate.cpp cmd_detect.cpp
+add_executable(uavca main.cpp run_options.cpp option_checks.cpp cmd_generate.cpp cmd_simulate.cpp cmd_detect.cpp
                cmd_catalogue.cpp cmd_study.cpp study_ranks.cpp cmd_replay.cpp external_script.cpp
                cmd_mdp_solve.cpp cmd_export.cpp cmd_link.cpp cmd_check.cpp)
 target_compile_options(uavca PRIVATE ${UAVCA_SANITIZE_OPTIMISATION})

@@ -1,4 +1,5 @@
 // uavca planners / uavca params: the registries, listed.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -31,10 +32,21 @@ nlohmann::json alias_json(const std::vector<std::pair<std::string, std::string>>
   return out;
 }
 
-void print_params(const std::vector<ParamInfo>& params) {
+// The name column as wide as the longest name, so that a long key does not push its row out of
+// line with the header.
+int name_width(const std::vector<ParamInfo>& params) {
+  std::size_t width = 24;
+  for (const auto& p : params) width = std::max(width, p.name.size());
+  return int(width);
+}
+
+void print_params(const std::vector<ParamInfo>& params, const char* value_header) {
+  const int w = name_width(params);
+  std::printf("    %-*s %-10s %-8s %-18s %s\n", w, "parameter", value_header, "unit", "range",
+              "meaning");
   for (const auto& p : params) {
-    std::printf("    %-24s %-10s %-8s %-18s %s\n", p.name.c_str(), p.value.c_str(), p.unit.c_str(),
-                p.range.c_str(), p.doc.c_str());
+    std::printf("    %-*s %-10s %-8s %-18s %s\n", w, p.name.c_str(), p.value.c_str(),
+                p.unit.c_str(), p.range.c_str(), p.doc.c_str());
   }
 }
 
@@ -66,9 +78,7 @@ int run_planners(bool json) {
     if (e.params.empty()) {
       std::printf("    (no parameters)\n");
     } else {
-      std::printf("    %-24s %-10s %-8s %-18s %s\n", "parameter", "default", "unit", "range",
-                  "meaning");
-      print_params(e.params);
+      print_params(e.params, "default");
     }
     if (!e.aliases.empty()) {
       std::printf(
@@ -89,9 +99,8 @@ int run_params(const RunOptions& run, bool json) {
               << "\n";
     return 0;
   }
-  std::printf("preset %s\n    %-24s %-10s %-8s %-18s %s\n", preset.name.c_str(), "parameter",
-              "value", "unit", "range", "meaning");
-  print_params(preset.describe());
+  std::printf("preset %s\n", preset.name.c_str());
+  print_params(preset.describe(), "value");
   return 0;
 }
 

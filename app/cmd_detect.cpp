@@ -22,8 +22,8 @@ struct DetectOptions {
 };
 
 int run_detect(const DetectOptions& o) {
-  const Preset preset = o.run.resolve(nullptr);
-  const Scenario s = read_scenario_file(o.file, preset.world);
+  Preset preset = o.run.resolve(nullptr);
+  const Scenario s = read_run_scenario(o.file, preset);
   std::vector<Track> tracks;
   for (const auto& m : s.uavs) {
     tracks.push_back({m.start, heading_unit(m.initial_heading_rad()) * m.spec.speed_mps});
@@ -74,7 +74,7 @@ void add_detect(CLI::App& app, Action& action) {
       "detect",
       "Print the predicted conflicts between the scenario's UAVs as they stand at time 0 "
       "(pair, tau, miss distance, current range), as the detector sees them.");
-  cmd->add_option("file", o->file, "scenario file (JSON)")->required();
+  cmd->add_option("file", o->file, "scenario file (JSON, or the test bed's .course)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--all", o->all, "list every pair, not only those in conflict");
   o->run.add_to(*cmd);

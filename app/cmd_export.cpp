@@ -13,6 +13,7 @@
 #include "io/qgc_wpl.hpp"
 #include "io/scenario_json.hpp"
 #include "io/trace_json.hpp"
+#include "option_checks.hpp"
 #include "run_options.hpp"
 #include "world/turning_points.hpp"
 
@@ -33,7 +34,7 @@ struct ExportOptions {
 };
 
 int run_export(const ExportOptions& o) {
-  const Preset preset = o.run.resolve(nullptr);
+  Preset preset = o.run.resolve(nullptr);
   if (o.format == "kml") {
     // A run's flown tracks: FILE is a trace, -o the KML file.
     const std::string kml =
@@ -66,7 +67,7 @@ int run_export(const ExportOptions& o) {
       scenario.uavs.push_back(std::move(m));
     }
   } else {
-    scenario = read_scenario_file(o.file, preset.world);
+    scenario = read_run_scenario(o.file, preset);
   }
   if (o.format == "course") {
     // One file, -o, for the test bed or a study over a folder of courses.
@@ -144,7 +145,7 @@ void add_export(CLI::App& app, Action& action) {
   cmd->add_option("--origin", e->origin, "LAT,LON of the field's south-west corner, degrees")
       ->required();
   cmd->add_option("--altitude", e->altitude_m, "waypoint altitude above home, metres")
-      ->check(CLI::Range(-1e4, 1e5))
+      ->check(number_in(-1e4, 1e5))
       ->capture_default_str();
   cmd->add_option("--tolerance", e->tolerance_m,
                   "a trace's missions: how far, in metres, the flown track may stray from the "
@@ -167,7 +168,7 @@ void add_export(CLI::App& app, Action& action) {
   imp->add_option("--origin", i->origin, "LAT,LON of the field's south-west corner, degrees")
       ->required();
   imp->add_option("--field", i->field_m, "side of the square field, metres")
-      ->check(CLI::Range(1.0, 1e6))
+      ->check(number_in(1.0, 1e6))
       ->capture_default_str();
   imp->add_option("-o,--out", i->out, "scenario file to write (JSON)")->required();
   i->run.add_to(*imp);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -10,6 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "io/scenario_json.hpp"
+#include "option_checks.hpp"
 #include "run_options.hpp"
 #include "world/generator.hpp"
 
@@ -54,14 +56,15 @@ void add_generate(CLI::App& app, Action& action) {
       "Write a thesis scenario: each UAV a random start and waypoints one leg apart (thesis 4.1). "
       "The N-UAV scenario of a seed is the first N UAVs of any larger one.");
   cmd->add_option("--uavs", o->uavs, "number of UAVs")
-      ->check(CLI::PositiveNumber)
+      ->check(whole_number(1, std::numeric_limits<int>::max()))
       ->capture_default_str();
   cmd->add_option("--field", o->field_m, "side of the square field, metres")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   cmd->add_option("--density", o->density_per_km2,
                   "UAVs per square kilometre: the field is the square that holds --uavs at this "
-                  "density (the thesis's 16 UAVs in 500 m are 64 per km2)");
+                  "density (the thesis's 16 UAVs in 500 m are 64 per km2)")
+      ->check(positive_number());
   cmd->add_option("--seed", o->seed, "seed of the random draw")->capture_default_str();
   cmd->add_option("-o,--out", o->out, "scenario file to write (JSON)")->required();
   o->run.add_to(*cmd);

@@ -170,7 +170,7 @@ int run_sitl(const SitlOptions& o) {
     config.origin_at_m = {0.0, scenario.field.size_m};
     if (!o.origin.empty()) throw InputError("--origin: a course file gives its own position");
   } else {
-    scenario = read_scenario_file(o.vehicles, config.preset.world);
+    scenario = read_run_scenario(o.vehicles, config.preset);
     if (o.origin.empty()) {
       throw InputError("--origin LAT,LON is needed to place a JSON scenario on the earth");
     }

@@ -8,6 +8,7 @@
 #include "external_script.hpp"
 #include "io/replay_html.hpp"
 #include "io/scenario_json.hpp"
+#include "option_checks.hpp"
 
 namespace uavca::app {
 namespace {
@@ -48,7 +49,7 @@ void add_replay(CLI::App& app, Action& action) {
       ->add_option("--max-mb", o->max_mb,
                    "size the page keeps to, leaving out parts of the plans if it must (0: no "
                    "limit)")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(number_in(0.0, 1e6))
       ->capture_default_str();
   replay->callback([o, &action] { action = [o] { return run_replay(*o); }; });
 

@@ -1,5 +1,6 @@
 // uavca simulate: one run of a scenario per planner, its metrics, and optionally its trace.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "io/result_json.hpp"
 #include "io/scenario_json.hpp"
 #include "io/trace_json.hpp"
+#include "option_checks.hpp"
 #include "planners/registry.hpp"
 #include "run_options.hpp"
 #include "sim/metric_columns.hpp"
@@ -93,15 +95,23 @@ void print_score(const std::string& planner, const ScoreSheet& s) {
 
 int run_simulate(const SimulateOptions& o) {
   std::vector<ParamOverride> planner_overrides;
-  const Preset preset = o.run.resolve(&planner_overrides);
-  const Scenario scenario = read_scenario_file(o.file, preset.world);
+  Preset preset = o.run.resolve(&planner_overrides);
+  const Scenario scenario = read_run_scenario(o.file, preset);
 
   // Check every planner and its parameters before running anything.
   const auto runs = configure_planners(o.planners, planner_overrides, preset.planner_defaults);
+  // With several planners, one file each: t.json becomes t.none.json, t.orca.json. All are
+  // checked before anything flies.
+  const auto file_for = [&](const std::string& file, const std::string& planner) {
+    if (file.empty() || runs.size() == 1) return file;
+    const std::filesystem::path p(file);
+    return (p.parent_path() / (p.stem().string() + "." + planner + p.extension().string()))
+        .string();
+  };
   for (const std::string* file : {&o.trace, &o.html}) {
-    if (file->empty()) continue;
-    if (runs.size() != 1) throw InputError("--trace and --html take a run of one planner");
-    check_writable(*file);
+    for (const auto& [name, factory] : runs) {
+      if (!file->empty()) check_writable(file_for(*file, name));
+    }
   }
   const bool record = !o.trace.empty() || !o.html.empty();
 
@@ -116,14 +126,21 @@ int run_simulate(const SimulateOptions& o) {
     }
     if (out.trace) {
       const std::string trace = trace_to_json(scenario, preset, out.metrics, *out.trace);
-      if (!o.trace.empty()) write_file_atomically(o.trace, trace);
-      if (!o.html.empty()) {
+      const std::string trace_file = file_for(o.trace, name);
+      const std::string html_file = file_for(o.html, name);
+      if (!trace_file.empty()) write_file_atomically(trace_file, trace);
+      if (!html_file.empty()) {
         const ReplayPage page = replay_html(trace, o.file);
-        write_file_atomically(o.html, page.html);
+        write_file_atomically(html_file, page.html);
         if (page.thinned()) {
-          std::cerr << o.html << ": " << page.note(kReplayBudgetBytes)
+          std::cerr << html_file << ": " << page.note(kReplayBudgetBytes)
                     << " (uavca replay --max-mb 0 on the --trace keeps all)\n";
         }
+      }
+      if (runs.size() > 1) {
+        std::cerr << "simulate: " << name << "'s run in"
+                  << (trace_file.empty() ? "" : " " + trace_file)
+                  << (html_file.empty() ? "" : " " + html_file) << "\n";
       }
     }
   }
@@ -152,15 +169,19 @@ void add_simulate(CLI::App& app, Action& action) {
   cmd->add_flag("--json", o->json, "print one JSON object (an array for several planners)");
   cmd->add_flag("--score", o->score,
                 "also the AU_UAV_ROS evaluator's score sheet: 5 a waypoint, -1 a conflict");
-  cmd->add_option("--trace", o->trace, "write every UAV's flown trajectory (docs/trace-format.md)");
-  cmd->add_option("--html", o->html, "write the run as a self-contained HTML replay");
+  cmd->add_option("--trace", o->trace,
+                  "write every UAV's flown trajectory (docs/trace-format.md); with several "
+                  "planners one file each, t.json as t.none.json, t.orca.json");
+  cmd->add_option("--html", o->html,
+                  "write the run as a self-contained HTML replay (several planners: one each, "
+                  "as --trace)");
   cmd->add_option("--threads", o->threads,
                   "ask the re-plans of a decision step on this many threads at once, for the "
                   "planners that plan independently (" +
                       independent_planner_names() +
                       "); the metrics are the same whatever the count, but for the planning "
                       "times")
-      ->check(CLI::Range(1, 1024));
+      ->check(whole_number(1, 1024));
   o->run.add_to(*cmd);
   cmd->callback([o, &action] { action = [o] { return run_simulate(*o); }; });
 }

@@ -2,11 +2,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "check/trace_check.hpp"
@@ -29,6 +33,50 @@
 
 namespace uavca::app {
 namespace {
+
+// What an interrupted study says before it exits (SPEC 8: 130 after saying what was kept). The
+// signal handler may only read lock-free atomics and write(2), so the store's path is kept
+// ready as text.
+std::atomic<std::size_t> g_runs_stored{0};
+std::atomic<std::size_t> g_runs_in_grid{0};
+char g_store_text[1024] = "";
+
+void append_text(char* buf, std::size_t& n, std::size_t cap, const char* text) {
+  while (*text != '\0' && n + 1 < cap) buf[n++] = *text++;
+}
+void append_count(char* buf, std::size_t& n, std::size_t cap, std::size_t v) {
+  char digits[24];
+  std::size_t d = 0;
+  do {
+    digits[d++] = char('0' + v % 10);
+    v /= 10;
+  } while (v != 0);
+  while (d > 0 && n + 1 < cap) buf[n++] = digits[--d];
+}
+
+extern "C" void on_study_interrupt(int signal_number) {
+  char buf[1400];
+  std::size_t n = 0;
+  append_text(buf, n, sizeof buf, "\nstudy: interrupted; ");
+  append_count(buf, n, sizeof buf, g_runs_stored.load());
+  append_text(buf, n, sizeof buf, " of the grid's ");
+  append_count(buf, n, sizeof buf, g_runs_in_grid.load());
+  append_text(buf, n, sizeof buf, " runs are stored in ");
+  append_text(buf, n, sizeof buf, g_store_text);
+  append_text(buf, n, sizeof buf, "; the same command resumes from there\n");
+  (void)!::write(STDERR_FILENO, buf, n);
+  ::_exit(128 + signal_number);
+}
+
+// From here on an interrupt says how many runs are kept, and exits 128 + its number.
+void say_what_is_kept_on_interrupt(const std::string& out, std::size_t stored, std::size_t grid) {
+  g_runs_stored = stored;
+  g_runs_in_grid = grid;
+  const std::string text = out + "/results.sqlite";
+  std::snprintf(g_store_text, sizeof g_store_text, "%s", text.c_str());
+  std::signal(SIGINT, on_study_interrupt);
+  std::signal(SIGTERM, on_study_interrupt);
+}
 
 struct StudyOptions {
   StudySpec spec;
@@ -195,11 +243,13 @@ int run_study_command(StudyOptions& o) {
       o.jobs, ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
   try {
     ProgressPrinter progress(plan.runs.size() - plan.pending.size());
+    say_what_is_kept_on_interrupt(o.out, plan.runs.size() - plan.pending.size(), plan.runs.size());
     std::size_t stored = 0;
     const auto started = std::chrono::steady_clock::now();
     const auto keep = [&](std::vector<RunRecord>&& batch) {
       store->add(batch);
       stored += batch.size();
+      g_runs_stored += batch.size();
     };
     const auto report_progress = [&] {
       progress({stored, plan.pending.size(),
@@ -250,11 +300,39 @@ int run_report_command(const std::string& dir) {
   return run_report(dir);
 }
 
-int run_merge(const std::string& out, const std::vector<std::string>& shards) {
+int run_merge(const std::string& out, const std::vector<std::string>& shards, bool add) {
+  namespace fs = std::filesystem;
+  const bool existing = fs::exists(fs::path(out) / "results.sqlite");
+  if (existing && !add) {
+    throw InputError("'" + out + "' already holds a results store; merge into a new folder, or " +
+                     "give --add to add the shards' runs to it");
+  }
+  // Everything that could refuse the merge is checked before anything is written (SPEC 8: exit
+  // status 2 leaves no output): each shard's store, one setting for all, no run twice.
+  std::vector<std::pair<std::string, std::string>> parts;  // (folder, settings), in order
+  if (existing) parts.emplace_back(out, ResultsStore(out).settings());
+  std::map<std::string, std::string> owner;  // run id -> the folder holding it
+  const auto claim = [&](const std::string& dir, const std::set<std::string>& ids) {
+    for (const auto& id : ids) {
+      const auto [at, fresh] = owner.emplace(id, dir);
+      if (!fresh) {
+        throw InputError("run " + id + " is in both '" + at->second + "' and '" + dir + "'");
+      }
+    }
+  };
+  if (existing) claim(out, ResultsStore(out).finished_run_ids());
   for (const auto& dir : shards) {
-    if (!std::filesystem::exists(std::filesystem::path(dir) / "results.sqlite")) {
+    if (!fs::exists(fs::path(dir) / "results.sqlite")) {
       throw InputError("no results store in '" + dir + "'");
     }
+    const ResultsStore shard(dir);
+    if (!parts.empty() && !shard.settings().empty() && !parts.front().second.empty() &&
+        shard.settings() != parts.front().second) {
+      throw InputError("'" + dir + "' holds runs made with other settings than '" +
+                       parts.front().first + "'");
+    }
+    parts.emplace_back(dir, shard.settings());
+    claim(dir, shard.finished_run_ids());
   }
   ResultsStore into(out);
   for (const auto& dir : shards) into.merge_from(ResultsStore(dir));
@@ -317,14 +395,19 @@ void add_study(CLI::App& app, Action& action) {
   report->callback(
       [report_dir, &action] { action = [report_dir] { return run_report_command(*report_dir); }; });
 
-  auto merge_out = std::make_shared<std::string>("results");
+  auto merge_out = std::make_shared<std::string>();
   auto merge_in = std::make_shared<std::vector<std::string>>();
+  auto merge_add = std::make_shared<bool>(false);
   auto* merge = app.add_subcommand(
       "merge", "Join shard stores into one (refusing duplicate runs and mismatched settings).");
-  merge->add_option("--out", *merge_out, "merged results folder")->capture_default_str();
+  merge->add_option("--out", *merge_out, "merged results folder (a new one, unless --add)")
+      ->required();
+  merge->add_flag("--add", *merge_add, "add the shards' runs to the store already in --out");
   merge->add_option("dirs", *merge_in, "shard folders")->required();
-  merge->callback([merge_out, merge_in, &action] {
-    action = [merge_out, merge_in] { return run_merge(*merge_out, *merge_in); };
+  merge->callback([merge_out, merge_in, merge_add, &action] {
+    action = [merge_out, merge_in, merge_add] {
+      return run_merge(*merge_out, *merge_in, *merge_add);
+    };
   });
 }
 

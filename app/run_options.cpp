@@ -1,18 +1,26 @@
 #include "run_options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 
+#include "core/angle.hpp"
 #include "core/error.hpp"
+#include "io/course_file.hpp"
 #include "planners/mdp/policy_file.hpp"
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
+#include "sim/testbed_geometry.hpp"
 
 namespace uavca::app {
 
 void RunOptions::add_to(CLI::App& command) {
-  command.add_option("--preset", preset, "parameter preset (thesis)")->capture_default_str();
+  std::string names;
+  for (const auto& n : preset_names()) names += (names.empty() ? "" : ", ") + n;
+  command.add_option("--preset", preset, "parameter preset: one of " + names)
+      ->capture_default_str();
   command.add_option("--set", sets,
                      "override a parameter: --set key=value (repeatable); "
                      "`uavca params` and `uavca planners` list them (the A* planners' keys are "
@@ -46,6 +54,45 @@ Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const 
   return p;
 }
 
+Scenario read_run_scenario(const std::string& file, Preset& preset) {
+  const Scenario scenario = read_scenario_file(file, preset.world, preset.given);
+  WorldDefaults flown = preset.world;
+  flown.field_size_m = scenario.field.size_m;
+  flown.cell_m = scenario.field.cell_m;
+  if (!scenario.uavs.empty()) {
+    flown.speed_mps = scenario.uavs.front().spec.speed_mps;
+    // In degrees as the file or the preset wrote it, not the round trip through radians.
+    const double dps =
+        std::round(rad_to_deg(scenario.uavs.front().spec.max_turn_rate_rad_s) * 1e9) / 1e9;
+    if (std::abs(dps - preset.world.max_turn_rate_dps) > 1e-9 * dps) flown.max_turn_rate_dps = dps;
+  }
+  std::string differs;
+  for (const ParamInfo& ours : WorldDefaults::table().describe(preset.world)) {
+    const std::string theirs = WorldDefaults::table().value_text(flown, ours.name);
+    if (theirs == ours.value) continue;
+    if (!differs.empty()) differs += ", ";
+    differs += ours.name + " " + theirs + " (preset " + preset.name + ": " + ours.value + ")";
+  }
+  // Said when a preset was chosen: the thesis's world is what a file states of itself.
+  if (!differs.empty() && preset.name != "thesis") {
+    std::cerr << "uavca: " << file << " states " << differs
+              << "; the file's values are flown (--set KEY=VALUE flies another)\n";
+  }
+  const bool literal_step =
+      preset.sim.kinematics == TickKinematics::kTestbed && preset.sim.testbed_literal_step;
+  if (literal_step && std::any_of(scenario.uavs.begin(), scenario.uavs.end(), [](const auto& m) {
+        return m.spec.speed_mps != kTestbedSpeed_mps;
+      })) {
+    std::cerr << "uavca: kinematics=testbed with testbed_literal_step steps every plane's "
+                 "longitude as at the test bed's "
+              << format_number(kTestbedSpeed_mps)
+              << " m/s whatever its speed, as the test bed does (--set "
+                 "testbed_literal_step=false steps it at its own)\n";
+  }
+  preset.world = flown;
+  return scenario;
+}
+
 PlannerContext planner_context() {
   return {policy_cache_dir([](const char* name) { return std::getenv(name); })};
 }
@@ -72,10 +119,22 @@ std::vector<std::pair<std::string, PlannerFactory>> configure_planners(
     factories.emplace_back(name, entry->configure(mine, planner_context()));
   }
   for (std::size_t i = 0; i < overrides.size(); ++i) {
-    if (!used[i]) {
-      throw InputError("unknown parameter '" + overrides[i].key +
-                       "' (see `uavca params` and `uavca planners`)");
+    if (used[i]) continue;
+    // A key of a planner not being flown is not unknown: say whose it is.
+    std::string owners;
+    for (const auto& e : planner_registry()) {
+      if (!e.accepts(overrides[i].key)) continue;
+      if (!owners.empty()) owners += ", ";
+      owners += e.name;
     }
+    if (!owners.empty()) {
+      std::string flown;
+      for (const auto& name : names) flown += (flown.empty() ? "" : ", ") + name;
+      throw InputError("parameter '" + overrides[i].key + "' is a parameter of " + owners +
+                       ", which this run does not fly (it flies " + flown + ")");
+    }
+    throw InputError("unknown parameter '" + overrides[i].key +
+                     "' (see `uavca params` and `uavca planners`)");
   }
   return factories;
 }

@@ -23,6 +23,12 @@ struct RunOptions {
   [[nodiscard]] Preset resolve(std::vector<ParamOverride>* planner_overrides) const;
 };
 
+// The scenario file as the run flies it: what the file states, but where --set gave a world
+// value (io/scenario_json.hpp: parse_scenario's `given`). `preset.world` is made to say what is
+// flown (the field, and the first UAV's speed and turn rate), so that a trace records it; a value
+// the file states over the preset's own is said on stderr, once, with how to fly the preset's.
+[[nodiscard]] Scenario read_run_scenario(const std::string& file, Preset& preset);
+
 // What the planners may need of the machine, from the environment: the policy cache folder
 // ($UAVCA_CACHE_DIR, $XDG_CACHE_HOME/uavca or $HOME/.cache/uavca).
 [[nodiscard]] PlannerContext planner_context();

@@ -78,12 +78,12 @@ uavca_test(uavca_study_test SOURCES study/study_spec_test.cpp study/study_resume
 
 uavca_test(uavca_io_test
   SOURCES io/scenario_json_test.cpp io/result_json_test.cpp io/trace_json_test.cpp io/course_file_test.cpp io/qgc_wpl_test.cpp io/kml_test.cpp
-          io/replay_pack_test.cpp
+          io/replay_pack_test.cpp io/results_store_test.cpp
   DEPS uavca::io uavca::planners ZLIB::ZLIB PkgConfig::GEOGRAPHICLIB)
 
 uavca_test(uavca_e2e_test
   SOURCES e2e/cli_test.cpp e2e/encounters_test.cpp e2e/bad_input_test.cpp e2e/study_test.cpp
-          e2e/replay_test.cpp e2e/link_test.cpp
+          e2e/replay_test.cpp e2e/link_test.cpp e2e/first_afternoon_test.cpp
   DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB SQLite::SQLite3)
 target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_BINARY="$<TARGET_FILE:uavca>")
 add_dependencies(uavca_e2e_test uavca)

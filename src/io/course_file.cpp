@@ -245,11 +245,12 @@ std::string course_to_text(const Scenario& scenario, GeoOrigin south_west, doubl
   return out;
 }
 
-Scenario read_scenario_file(const std::filesystem::path& path, const WorldDefaults& defaults) {
+Scenario read_scenario_file(const std::filesystem::path& path, const WorldDefaults& defaults,
+                            std::span<const std::string> given) {
   if (path.extension() == ".course") {
     return parse_course(read_text_file(path), defaults, path.string()).scenario;
   }
-  return load_scenario(path, defaults);
+  return load_scenario(path, defaults, given);
 }
 
 }  // namespace uavca

@@ -15,6 +15,8 @@
 // kCourseEdgeTolerance_m beyond an edge is moved onto it. Altitudes are read and checked but
 // not used: uavca flies at one altitude. Speeds and turn rates are the preset's.
 #include <filesystem>
+#include <span>
+#include <string>
 #include <string_view>
 
 #include "io/geo_frame.hpp"
@@ -54,7 +56,9 @@ struct Course {
 
 // A scenario file of either kind, by its extension: `.course`, the test bed's course file;
 // anything else, the JSON scenario (io/scenario_json.hpp).
+// `given`: as parse_scenario's (a course file states no speed or turn rate).
 [[nodiscard]] Scenario read_scenario_file(const std::filesystem::path& path,
-                                          const WorldDefaults& defaults);
+                                          const WorldDefaults& defaults,
+                                          std::span<const std::string> given = {});
 
 }  // namespace uavca

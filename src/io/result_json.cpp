@@ -59,7 +59,7 @@ json metrics_to_json(const RunMetrics& m) {
 namespace {
 
 // A column's value from the result JSON, by the column's type.
-ColumnValue value_of(const json& v, ColumnType type) {
+ColumnValue column_value_of(const json& v, ColumnType type) {
   if (v.is_null()) return {};
   switch (type) {
     case ColumnType::kInteger:
@@ -76,12 +76,12 @@ ColumnValue value_of(const json& v, ColumnType type) {
 
 // The row's fields from the columns of the metric schema that the result JSON holds.
 template <class Row>
-void take_columns(const json& in, std::span<const MetricColumn<Row>> columns, Row& row) {
+void read_columns(const json& in, std::span<const MetricColumn<Row>> columns, Row& row) {
   for (const auto& c : columns) {
     if (c.json_key.empty() || c.assign == nullptr) continue;
     const std::string key(c.json_key);
     try {
-      c.assign(row, value_of(in.at(key), c.type));
+      c.assign(row, column_value_of(in.at(key), c.type));
     } catch (const std::invalid_argument& e) {
       throw InputError("malformed run metrics: " + key + ": " + e.what());
     }
@@ -94,7 +94,7 @@ RunMetrics metrics_from_json(const json& j) {
   try {
     RunMetrics m;
     m.planner = j.at("planner").get<std::string>();
-    take_columns(j, run_metric_columns(), m);
+    read_columns(j, run_metric_columns(), m);
     for (const auto& c : j.at("crash_events")) {
       m.crash_events.push_back(
           {c.at("time_s").get<double>(),
@@ -105,7 +105,7 @@ RunMetrics metrics_from_json(const json& j) {
     }
     for (const auto& u : j.at("uavs")) {
       UavOutcome o;
-      take_columns(u, uav_metric_columns(), o);
+      read_columns(u, uav_metric_columns(), o);
       for (const auto& w : u.at("waypoint_passes")) {
         o.waypoint_passes.push_back({w.at("time_s").get<double>(), w.at("miss_m").get<double>()});
       }

@@ -392,13 +392,14 @@ std::optional<RunKey> ResultsStore::worst_run(const std::string& planner) const 
 
 std::vector<NotableRun> ResultsStore::notable_runs() const {
   std::vector<NotableRun> out;
-  const auto pick = [&](const char* order, const char* why) {
-    // The first run of each configuration under `order` (ties: the smaller run id).
+  const auto pick = [&](const char* order, const char* why, const char* among) {
+    // The first run of each configuration under `order` (ties: the smaller run id), of the runs
+    // that are `among`.
     const std::string sql =
         std::string(
             "SELECT field_m, uavs, scenario, planner, course FROM (SELECT *, ROW_NUMBER() OVER ("
             "PARTITION BY field_m, uavs, planner ORDER BY ") +
-        order + ", run_id) AS r FROM runs) WHERE r = 1 ORDER BY run_id";
+        order + ", run_id) AS r FROM runs WHERE " + among + ") WHERE r = 1 ORDER BY run_id";
     Statement q(db_, sql.c_str());
     while (q.step()) {
       out.push_back(
@@ -406,8 +407,9 @@ std::vector<NotableRun> ResultsStore::notable_runs() const {
            why});
     }
   };
-  pick("crashed_uavs DESC, conflicts DESC", "most crashes");
-  pick("deviation_ratio_max IS NULL, deviation_ratio_max DESC", "largest deviation");
+  // A configuration in which no UAV crashed has no run of "most crashes".
+  pick("crashed_uavs DESC, conflicts DESC", "most crashes", "crashed_uavs > 0");
+  pick("deviation_ratio_max IS NULL, deviation_ratio_max DESC", "largest deviation", "1");
   std::sort(out.begin(), out.end(), [](const NotableRun& a, const NotableRun& b) {
     return a.key.id() != b.key.id() ? a.key.id() < b.key.id() : a.why < b.why;
   });

@@ -1,5 +1,6 @@
 #include "io/scenario_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -133,7 +134,10 @@ Vec2 point(const Where& where, const std::string& path, const json& v, const Fie
 }  // namespace
 
 Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
-                        std::string_view source) {
+                        std::string_view source, std::span<const std::string> given) {
+  const auto file_states = [&](const json& block, const char* key, const char* param) {
+    return block.contains(key) && std::find(given.begin(), given.end(), param) == given.end();
+  };
   const Where where{std::string(source)};
   json doc;
   try {
@@ -150,8 +154,12 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
   if (doc.contains("field")) {
     const json& f = doc["field"];
     only_keys(where, "field", f, {"size_m", "cell_m"});
-    if (f.contains("size_m")) scenario.field.size_m = positive(where, "field.size_m", f["size_m"]);
-    if (f.contains("cell_m")) scenario.field.cell_m = positive(where, "field.cell_m", f["cell_m"]);
+    if (file_states(f, "size_m", "field_size_m")) {
+      scenario.field.size_m = positive(where, "field.size_m", f["size_m"]);
+    }
+    if (file_states(f, "cell_m", "cell_m")) {
+      scenario.field.cell_m = positive(where, "field.cell_m", f["cell_m"]);
+    }
   }
   if (scenario.field.cell_m > scenario.field.size_m) {
     where.fail("field.cell_m", "larger than the field");
@@ -162,8 +170,10 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
   if (doc.contains("uav")) {
     const json& u = doc["uav"];
     only_keys(where, "uav", u, {"speed_mps", "max_turn_rate_dps"});
-    if (u.contains("speed_mps")) spec.speed_mps = positive(where, "uav.speed_mps", u["speed_mps"]);
-    if (u.contains("max_turn_rate_dps")) {
+    if (file_states(u, "speed_mps", "speed_mps")) {
+      spec.speed_mps = positive(where, "uav.speed_mps", u["speed_mps"]);
+    }
+    if (file_states(u, "max_turn_rate_dps", "max_turn_rate_dps")) {
       spec.max_turn_rate_rad_s =
           deg_to_rad(positive(where, "uav.max_turn_rate_dps", u["max_turn_rate_dps"]));
     }
@@ -199,9 +209,10 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
       m.heading_rad =
           wrap_two_pi(deg_to_rad(number(where, path + ".heading_deg", u["heading_deg"])));
     }
-    if (u.contains("speed_mps"))
+    if (file_states(u, "speed_mps", "speed_mps")) {
       m.spec.speed_mps = positive(where, path + ".speed_mps", u["speed_mps"]);
-    if (u.contains("max_turn_rate_dps")) {
+    }
+    if (file_states(u, "max_turn_rate_dps", "max_turn_rate_dps")) {
       m.spec.max_turn_rate_rad_s =
           deg_to_rad(positive(where, path + ".max_turn_rate_dps", u["max_turn_rate_dps"]));
     }
@@ -238,8 +249,9 @@ std::string read_text_file(const std::filesystem::path& path) {
   return buf.str();
 }
 
-Scenario load_scenario(const std::filesystem::path& path, const WorldDefaults& defaults) {
-  return parse_scenario(read_text_file(path), defaults, path.string());
+Scenario load_scenario(const std::filesystem::path& path, const WorldDefaults& defaults,
+                       std::span<const std::string> given) {
+  return parse_scenario(read_text_file(path), defaults, path.string(), given);
 }
 
 std::string scenario_to_json(const Scenario& scenario) {

@@ -3,6 +3,7 @@
 // numbers, points outside the field, non-positive speeds or turn rates, duplicate ids and empty
 // waypoint lists are InputErrors that name the field and the UAV.
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -11,11 +12,16 @@
 
 namespace uavca {
 
-// `source` names the input in messages (a file name).
+// `source` names the input in messages (a file name). What the file leaves out comes from
+// `defaults`; what it states wins over them, but for the keys in `given` (those the user set
+// explicitly, `--set speed_mps=10`), whose defaults win over the file: the field's size and cell,
+// and every UAV's speed and turn rate, its own included.
 [[nodiscard]] Scenario parse_scenario(std::string_view json_text, const WorldDefaults& defaults,
-                                      std::string_view source);
+                                      std::string_view source,
+                                      std::span<const std::string> given = {});
 [[nodiscard]] Scenario load_scenario(const std::filesystem::path& path,
-                                     const WorldDefaults& defaults);
+                                     const WorldDefaults& defaults,
+                                     std::span<const std::string> given = {});
 [[nodiscard]] std::string scenario_to_json(const Scenario& scenario);
 
 // Reads a whole file; InputError when it cannot be read.

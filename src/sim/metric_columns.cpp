@@ -41,10 +41,10 @@ namespace {
 
 // How a field's type is a column's value, both ways.
 template <class T>
-struct Cell;
+struct FieldValue;
 
 template <class T>
-requires std::is_integral_v<T> &&(!std::is_same_v<T, bool>)struct Cell<T> {
+requires std::is_integral_v<T> &&(!std::is_same_v<T, bool>)struct FieldValue<T> {
   static ColumnValue get(T v, bool) { return std::int64_t(v); }
   static T set(const ColumnValue& v, bool) {
     if (const auto* i = std::get_if<std::int64_t>(&v)) return T(*i);
@@ -53,14 +53,16 @@ requires std::is_integral_v<T> &&(!std::is_same_v<T, bool>)struct Cell<T> {
 };
 
 template <>
-struct Cell<bool> {
+struct FieldValue<bool> {
   static ColumnValue get(bool v, bool) { return std::int64_t(v ? 1 : 0); }
-  static bool set(const ColumnValue& v, bool) { return Cell<std::int64_t>::set(v, false) != 0; }
+  static bool set(const ColumnValue& v, bool) {
+    return FieldValue<std::int64_t>::set(v, false) != 0;
+  }
 };
 
 // A real; a nullable one is empty when infinite (the least separation with one UAV).
 template <>
-struct Cell<double> {
+struct FieldValue<double> {
   static ColumnValue get(double v, bool) {
     return std::isfinite(v) ? ColumnValue(v) : ColumnValue();
   }
@@ -75,19 +77,19 @@ struct Cell<double> {
 };
 
 template <class T>
-struct Cell<std::optional<T>> {
+struct FieldValue<std::optional<T>> {
   static ColumnValue get(const std::optional<T>& v, bool) {
-    return v ? Cell<T>::get(*v, false) : ColumnValue();
+    return v ? FieldValue<T>::get(*v, false) : ColumnValue();
   }
   static std::optional<T> set(const ColumnValue& v, bool) {
     if (std::holds_alternative<std::monostate>(v)) return std::nullopt;
-    return Cell<T>::set(v, false);
+    return FieldValue<T>::set(v, false);
   }
 };
 
 // A text; a nullable one is empty when it says nothing.
 template <>
-struct Cell<std::string> {
+struct FieldValue<std::string> {
   static ColumnValue get(const std::string& v, bool nullable) {
     return nullable && v.empty() ? ColumnValue() : ColumnValue(v);
   }
@@ -99,10 +101,10 @@ struct Cell<std::string> {
 };
 
 template <>
-struct Cell<CrashRule> {
+struct FieldValue<CrashRule> {
   static ColumnValue get(CrashRule v, bool) { return std::string(to_string(v)); }
   static CrashRule set(const ColumnValue& v, bool) {
-    const std::string text = Cell<std::string>::set(v, false);
+    const std::string text = FieldValue<std::string>::set(v, false);
     for (const CrashRule r : {CrashRule::kDistance, CrashRule::kCell, CrashRule::kSampled}) {
       if (to_string(r) == text) return r;
     }
@@ -111,35 +113,33 @@ struct Cell<CrashRule> {
 };
 
 template <class T>
-inline constexpr bool kOptional = false;
+inline constexpr bool kIsOptional = false;
 template <class T>
-inline constexpr bool kOptional<std::optional<T>> = true;
+inline constexpr bool kIsOptional<std::optional<T>> = true;
 
 // A column that is one field of its row, read and set through it; an optional field is
 // nullable, and so is any other that `nullable` says.
 template <auto Field>
-struct Member;
+struct MemberField;
 template <class Row, class T, T Row::*Field>
-struct Member<Field> {
+struct MemberField<Field> {
   template <bool kNullable>
   static ColumnValue get(const Row& row) {
-    return Cell<T>::get(row.*Field, kNullable);
+    return FieldValue<T>::get(row.*Field, kNullable);
   }
   template <bool kNullable>
   static void set(Row& row, const ColumnValue& v) {
-    row.*Field = Cell<T>::set(v, kNullable);
+    row.*Field = FieldValue<T>::set(v, kNullable);
   }
   using RowType = Row;
-  static constexpr bool kAlwaysNullable = kOptional<T>;
+  static constexpr bool kAlwaysNullable = kIsOptional<T>;
 };
 
 template <auto Field, bool kExtraNullable = false>
-MetricColumn<typename Member<Field>::RowType> field(std::string_view name, std::string_view unit,
-                                                    ColumnType type, bool deterministic,
-                                                    std::string_view description,
-                                                    std::string_view json_key,
-                                                    std::string_view sql_constraint = {}) {
-  using M = Member<Field>;
+MetricColumn<typename MemberField<Field>::RowType> member_column(
+    std::string_view name, std::string_view unit, ColumnType type, bool deterministic,
+    std::string_view description, std::string_view json_key, std::string_view sql_constraint = {}) {
+  using M = MemberField<Field>;
   constexpr bool nullable = M::kAlwaysNullable || kExtraNullable;
   return {name,
           unit,
@@ -165,70 +165,76 @@ std::span<const RunColumn> run_metric_columns() {
   using M = RunMetrics;
   static const RunColumn columns[] = {
       [] {
-        auto c =
-            field<&M::uav_count>("uavs_total", "UAVs", kInt, true, "UAVs in the run", "uavs_total");
+        auto c = member_column<&M::uav_count>("uavs_total", "UAVs", kInt, true, "UAVs in the run",
+                                              "uavs_total");
         c.stored = false;  // the run key's own column
         return c;
       }(),
-      field<&M::crash_rule>("crash_rule", "", kText, true, "`distance`, `sampled` or `cell`",
-                            "crash_rule", "NOT NULL"),
-      field<&M::crashes>("crashes", "pairs", kInt, true, "crash events: pairs of UAVs that crashed",
-                         "crashes"),
-      field<&M::crashed_uavs>("crashed_uavs", "UAVs", kInt, true, "UAVs removed by crashes",
-                              "crashed_uavs"),
-      field<&M::conflicts>("conflicts", "pair-steps", kInt, true,
-                           "at every decision step, the airborne pairs closer than the conflict "
-                           "distance, summed over the run (thesis 4.1 b)",
-                           "conflicts"),
-      field<&M::survival_rate>("survival_rate", "", kReal, true, "(UAVs - crashed UAVs) / UAVs",
-                               "survival_rate"),
-      field<&M::deviation_ratio_mean>(
+      member_column<&M::crash_rule>("crash_rule", "", kText, true,
+                                    "`distance`, `sampled` or `cell`", "crash_rule", "NOT NULL"),
+      member_column<&M::crashes>("crashes", "pairs", kInt, true,
+                                 "crash events: pairs of UAVs that crashed", "crashes"),
+      member_column<&M::crashed_uavs>("crashed_uavs", "UAVs", kInt, true, "UAVs removed by crashes",
+                                      "crashed_uavs"),
+      member_column<&M::conflicts>(
+          "conflicts", "pair-steps", kInt, true,
+          "at every decision step, the airborne pairs closer than the conflict "
+          "distance, summed over the run (thesis 4.1 b)",
+          "conflicts"),
+      member_column<&M::survival_rate>("survival_rate", "", kReal, true,
+                                       "(UAVs - crashed UAVs) / UAVs", "survival_rate"),
+      member_column<&M::deviation_ratio_mean>(
           "deviation_ratio_mean", "", kReal, true,
           "flown length / straight legs, mean over the UAVs that completed",
           "deviation_ratio_mean"),
-      field<&M::deviation_ratio_max>(
+      member_column<&M::deviation_ratio_max>(
           "deviation_ratio_max", "", kReal, true,
           "flown length / straight legs, largest of the UAVs that completed",
           "deviation_ratio_max"),
-      field<&M::min_separation_m, true>("min_separation_m", "m", kReal, true,
-                                        "least distance between two airborne UAVs, ever",
-                                        "min_separation_m"),
-      field<&M::missions_completed>("missions_completed", "UAVs", kInt, true,
-                                    "UAVs that reached all their waypoints", "missions_completed"),
-      field<&M::time_to_complete_s_mean>("time_to_complete_s_mean", "s", kReal, true,
-                                         "mean mission completion time of those UAVs",
-                                         "time_to_complete_s_mean"),
-      field<&M::duration_s>("duration_s", "s", kReal, true,
-                            "simulated time until no UAV was left in the air", "duration_s"),
-      field<&M::planner_calls>("planner_calls", "calls", kInt, true, "re-plans asked for",
-                               "planner_calls"),
-      field<&M::plan_time_ms_p50>("plan_time_ms_p50", "ms", kReal, false,
-                                  "wall time of one planner call, median", "plan_time_ms_p50"),
-      field<&M::plan_time_ms_p99>("plan_time_ms_p99", "ms", kReal, false,
-                                  "wall time of one planner call, 99th percentile",
-                                  "plan_time_ms_p99"),
-      field<&M::plan_time_ms_max>("plan_time_ms_max", "ms", kReal, false,
-                                  "wall time of one planner call, largest", "plan_time_ms_max"),
-      field<&M::nodes_expanded>(
+      member_column<&M::min_separation_m, true>("min_separation_m", "m", kReal, true,
+                                                "least distance between two airborne UAVs, ever",
+                                                "min_separation_m"),
+      member_column<&M::missions_completed>("missions_completed", "UAVs", kInt, true,
+                                            "UAVs that reached all their waypoints",
+                                            "missions_completed"),
+      member_column<&M::time_to_complete_s_mean>("time_to_complete_s_mean", "s", kReal, true,
+                                                 "mean mission completion time of those UAVs",
+                                                 "time_to_complete_s_mean"),
+      member_column<&M::duration_s>("duration_s", "s", kReal, true,
+                                    "simulated time until no UAV was left in the air",
+                                    "duration_s"),
+      member_column<&M::planner_calls>("planner_calls", "calls", kInt, true, "re-plans asked for",
+                                       "planner_calls"),
+      member_column<&M::plan_time_ms_p50>("plan_time_ms_p50", "ms", kReal, false,
+                                          "wall time of one planner call, median",
+                                          "plan_time_ms_p50"),
+      member_column<&M::plan_time_ms_p99>("plan_time_ms_p99", "ms", kReal, false,
+                                          "wall time of one planner call, 99th percentile",
+                                          "plan_time_ms_p99"),
+      member_column<&M::plan_time_ms_max>("plan_time_ms_max", "ms", kReal, false,
+                                          "wall time of one planner call, largest",
+                                          "plan_time_ms_max"),
+      member_column<&M::nodes_expanded>(
           "nodes_expanded", "nodes", kInt, true,
           "search nodes expanded, summed; null for a velocity policy, which does not search",
           "nodes_expanded"),
-      field<&M::policy_work>("policy_work", "per policy_work_unit", kInt, true,
-                             "what a velocity policy counted to decide, summed, in its "
-                             "policy_work_unit; null for a path planner",
-                             "policy_work"),
-      field<&M::policy_work_unit, true>(
+      member_column<&M::policy_work>("policy_work", "per policy_work_unit", kInt, true,
+                                     "what a velocity policy counted to decide, summed, in its "
+                                     "policy_work_unit; null for a path planner",
+                                     "policy_work"),
+      member_column<&M::policy_work_unit, true>(
           "policy_work_unit", "", kText, true,
           "what policy_work counts: `half-planes` (orca: one per neighbour), `force terms` (apf, "
           "force-field: one per intruder), `closest approaches` (pca: one per intruder and "
           "heading tried), `value backups` (mdp: one per intruder on its grid and manoeuvre); "
           "null for a path planner",
           "policy_work_unit"),
-      field<&M::fallbacks>("fallbacks", "calls", kInt, true,
-                           "planner calls that ran out of budget or found no path", "fallbacks"),
-      field<&M::boundary_clamps>("boundary_clamps", "ticks", kInt, true,
-                                 "ticks on which a UAV was held at the field's edge",
-                                 "boundary_clamps"),
+      member_column<&M::fallbacks>("fallbacks", "calls", kInt, true,
+                                   "planner calls that ran out of budget or found no path",
+                                   "fallbacks"),
+      member_column<&M::boundary_clamps>("boundary_clamps", "ticks", kInt, true,
+                                         "ticks on which a UAV was held at the field's edge",
+                                         "boundary_clamps"),
   };
   return columns;
 }
@@ -266,32 +272,35 @@ UavColumn from_passes(std::string_view name, std::string_view unit, ColumnType t
 std::span<const UavColumn> uav_metric_columns() {
   using U = UavOutcome;
   static const UavColumn columns[] = {
-      field<&U::id>("uav_id", "", kText, true, "the UAV's id in the scenario", "id", "NOT NULL"),
-      field<&U::crashed>("crashed", "", kBool, true, "whether it crashed", "crashed"),
-      field<&U::crash_time_s>("crash_time_s", "s", kReal, true, "when it crashed", "crash_time_s"),
-      field<&U::waypoints_reached>("waypoints_reached", "waypoints", kInt, true,
-                                   "waypoints counted as reached", "waypoints_reached"),
-      field<&U::waypoints_total>("waypoints_total", "waypoints", kInt, true,
-                                 "waypoints of its mission", "waypoints_total"),
-      field<&U::completed>("completed", "", kBool, true, "whether it reached all its waypoints",
-                           "completed"),
-      field<&U::completion_time_s>("completion_time_s", "s", kReal, true,
-                                   "when it reached its last waypoint", "completion_time_s"),
-      field<&U::distance_flown_m>("distance_flown_m", "m", kReal, true, "length flown",
-                                  "distance_flown_m"),
-      field<&U::straight_length_m>("straight_length_m", "m", kReal, true,
-                                   "straight legs from its start through its waypoints",
-                                   "straight_length_m"),
-      field<&U::deviation_ratio>("deviation_ratio", "", kReal, true,
-                                 "flown length / straight legs, for a finished mission",
-                                 "deviation_ratio"),
-      field<&U::planner_calls>("planner_calls", "calls", kInt, true,
-                               "re-plans asked of its planner", "planner_calls"),
-      field<&U::fallbacks>("fallbacks", "calls", kInt, true,
-                           "of those, out of budget or with no path", "fallbacks"),
-      field<&U::cooperative>("cooperative", "", kBool, true,
-                             "false: it flew its mission and never avoided", "cooperative",
-                             "NOT NULL DEFAULT 1"),
+      member_column<&U::id>("uav_id", "", kText, true, "the UAV's id in the scenario", "id",
+                            "NOT NULL"),
+      member_column<&U::crashed>("crashed", "", kBool, true, "whether it crashed", "crashed"),
+      member_column<&U::crash_time_s>("crash_time_s", "s", kReal, true, "when it crashed",
+                                      "crash_time_s"),
+      member_column<&U::waypoints_reached>("waypoints_reached", "waypoints", kInt, true,
+                                           "waypoints counted as reached", "waypoints_reached"),
+      member_column<&U::waypoints_total>("waypoints_total", "waypoints", kInt, true,
+                                         "waypoints of its mission", "waypoints_total"),
+      member_column<&U::completed>("completed", "", kBool, true,
+                                   "whether it reached all its waypoints", "completed"),
+      member_column<&U::completion_time_s>("completion_time_s", "s", kReal, true,
+                                           "when it reached its last waypoint",
+                                           "completion_time_s"),
+      member_column<&U::distance_flown_m>("distance_flown_m", "m", kReal, true, "length flown",
+                                          "distance_flown_m"),
+      member_column<&U::straight_length_m>("straight_length_m", "m", kReal, true,
+                                           "straight legs from its start through its waypoints",
+                                           "straight_length_m"),
+      member_column<&U::deviation_ratio>("deviation_ratio", "", kReal, true,
+                                         "flown length / straight legs, for a finished mission",
+                                         "deviation_ratio"),
+      member_column<&U::planner_calls>("planner_calls", "calls", kInt, true,
+                                       "re-plans asked of its planner", "planner_calls"),
+      member_column<&U::fallbacks>("fallbacks", "calls", kInt, true,
+                                   "of those, out of budget or with no path", "fallbacks"),
+      member_column<&U::cooperative>("cooperative", "", kBool, true,
+                                     "false: it flew its mission and never avoided", "cooperative",
+                                     "NOT NULL DEFAULT 1"),
       from_passes("waypoint_miss_max_m", "m", kReal,
                   "the farthest it was from a waypoint when it counted as reached",
                   &waypoint_miss_max_m),

@@ -1,5 +1,7 @@
 #include "sim/preset.hpp"
 
+#include "sim/testbed_geometry.hpp"
+
 namespace uavca {
 
 bool Preset::apply(const ParamOverride& o) {
@@ -13,6 +15,7 @@ bool Preset::apply(const ParamOverride& o) {
     GeneratorParams::table().set(generator, o.key, o.value);
   else
     return false;
+  given.push_back(o.key);
   return true;
 }
 
@@ -52,7 +55,7 @@ Preset preset_by_name(std::string_view name) {
   if (name == "auburn") {
     Preset p;
     p.name = "auburn";
-    p.world.speed_mps = 11.176;
+    p.world.speed_mps = kTestbedSpeed_mps;
     p.world.max_turn_rate_dps = 22.5;
     p.sim.tick_s = 1.0;
     p.sim.step_s = 1.0;

@@ -20,9 +20,12 @@ struct Preset {
   // Planner parameters the preset sets, for each planner that has them, before any --set: the
   // form a preset's planners fly (the A* searches' motion and dangerous grids, for `compare`).
   std::vector<ParamOverride> planner_defaults;
+  // The keys set over the preset's own values (--set), in order: a scenario file's value yields
+  // to these, and only to these (io/scenario_json.hpp).
+  std::vector<std::string> given;
 
-  // Applies one override if it names a parameter of the preset; false if it names none (it may
-  // be a planner's). A bad value throws InputError naming the key.
+  // Applies one override if it names a parameter of the preset, and counts it as given; false if
+  // it names none (it may be a planner's). A bad value throws InputError naming the key.
   bool apply(const ParamOverride& o);
   [[nodiscard]] std::vector<ParamInfo> describe() const;
 };

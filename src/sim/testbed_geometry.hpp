@@ -14,6 +14,8 @@ namespace uavca {
 // The test bed's north-west corner (its courses' header): where a scenario that does not say
 // where it lies is flown in this geometry.
 inline constexpr LatLon kTestbedNorthWest{32.606573, -85.490356};
+// Every plane of the test bed flies at 25 mph (SimulatedPlane.cpp: "always the same").
+inline constexpr double kTestbedSpeed_mps = 11.176;
 
 // How bug for bug the plane's update is.
 struct TestbedQuirks {

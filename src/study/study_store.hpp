@@ -36,8 +36,8 @@ class StudyStore {
   // id) among the largest UAV count of the smallest field: the failure of the thesis's Fig. 4.10.
   [[nodiscard]] virtual std::optional<RunKey> worst_run(const std::string& planner) const = 0;
   // For each configuration (field, UAV count, planner): the run with the most crashed UAVs (then
-  // conflicts) and the run with the largest deviation ratio, ties to the smaller run id; sorted
-  // by run id, then why.
+  // conflicts), if any UAV of it crashed, and the run with the largest deviation ratio, ties to
+  // the smaller run id; sorted by run id, then why.
   [[nodiscard]] virtual std::vector<NotableRun> notable_runs() const = 0;
 
  protected:

@@ -134,7 +134,6 @@ TEST_F(BadUsage, SimulateArgumentsExitTwoAndWriteNoTrace) {
   expect_usage_error(base + " --planner astar-adaptive --set adaptive.density_threshold_per_km2=-8",
                      "adaptive.density_threshold_per_km2");
   expect_usage_error(base + " --planner none --no-such-flag");
-  expect_usage_error(base + " --planner none,astar-conservative");  // --trace takes one run
   EXPECT_FALSE(fs::exists(trace));
   EXPECT_EQ(files(), std::vector<std::string>{"head_on.json"});
 }

@@ -239,6 +239,42 @@ TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
   expect_same_results(path("whole"), path("killed"));
 }
 
+// Ctrl-C says what was kept and how to go on, and exits 130 (SPEC 8; issue 20, point 7): the
+// count it gives is the store's, and the same command then finishes the study.
+TEST_F(Study, InterruptedItSaysWhatWasKeptAndExits130) {
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  const std::string log = path("io/interrupted.log");
+  if (pid == 0) {
+    const std::string out = path("int");
+    std::freopen(log.c_str(), "w", stderr);
+    ::execl(UAVCA_BINARY, UAVCA_BINARY, "study", "--scenarios", "60", "--uavs", "16", "--fields",
+            "500", "--no-report", "--jobs", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  const fs::path db = fs::path(path("int")) / "results.sqlite";
+  int status = 0;
+  bool ended = false;
+  (void)eventually(
+      [&] { return (ended = ::waitpid(pid, &status, WNOHANG) == pid) || stored_runs(db) > 0; },
+      std::chrono::minutes(30));
+  ASSERT_FALSE(ended) << "the study ended before the interrupt";
+  ::kill(pid, SIGINT);
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string said = read_all(log);
+  const std::string kept = "interrupted; " + std::to_string(stored_runs(db)) +
+                           " of the grid's 180 runs are stored in " + db.string() +
+                           "; the same command resumes";
+  EXPECT_NE(said.find(kept), std::string::npos) << said << "\nexpected: " << kept;
+  const CliResult resumed =
+      run("study --scenarios 60 --uavs 16 --fields 500 --no-report --jobs 2 --out " +
+          quoted(path("int")));
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(stored_runs(db), 180);
+}
+
 TEST_F(Study, ShardsMergedEqualTheWhole) {
   ASSERT_EQ(study(path("whole")).status, 0);
   ASSERT_EQ(study(path("a"), " --shard 1/2").status, 0);
@@ -255,11 +291,36 @@ TEST_F(Study, MergeRefusesDuplicateRunsAndMismatchedSettings) {
   const CliResult dup =
       run("merge --out " + quoted(path("m1")) + " " + quoted(path("a")) + " " + quoted(path("a")));
   EXPECT_EQ(dup.status, 2);
-  EXPECT_NE(dup.err.find("already in"), std::string::npos) << dup.err;
+  EXPECT_NE(dup.err.find("is in both"), std::string::npos) << dup.err;
   const CliResult mixed = run("merge --out " + quoted(path("m2")) + " " + quoted(path("a")) + " " +
                               quoted(path("other")));
   EXPECT_EQ(mixed.status, 2);
   EXPECT_NE(mixed.err.find("other settings"), std::string::npos) << mixed.err;
+  // Exit status 2 wrote nothing (SPEC 8): the refusals are found before the store is made.
+  EXPECT_FALSE(fs::exists(fs::path(path("m1")) / "results.sqlite"));
+  EXPECT_FALSE(fs::exists(fs::path(path("m2")) / "results.sqlite"));
+}
+
+// merge needs --out (it once defaulted to ./results, the thesis study's own folder) and does not
+// add to a store already there unless told to (issue 20, point 6).
+TEST_F(Study, MergeNeedsANewOutFolderOrAdd) {
+  ASSERT_EQ(study(path("a"), " --shard 1/2").status, 0);
+  ASSERT_EQ(study(path("b"), " --shard 2/2").status, 0);
+  const CliResult no_out = run("merge " + quoted(path("a")));
+  EXPECT_EQ(no_out.status, 2);
+  EXPECT_NE(no_out.err.find("--out"), std::string::npos) << no_out.err;
+  const CliResult into_a = run("merge --out " + quoted(path("a")) + " " + quoted(path("b")));
+  EXPECT_EQ(into_a.status, 2);
+  EXPECT_NE(into_a.err.find("already holds a results store"), std::string::npos) << into_a.err;
+  EXPECT_NE(into_a.err.find("--add"), std::string::npos) << into_a.err;
+  const CliResult added = run("merge --add --out " + quoted(path("a")) + " " + quoted(path("b")));
+  ASSERT_EQ(added.status, 0) << added.err;
+  ASSERT_EQ(study(path("whole")).status, 0);
+  expect_same_results(path("whole"), path("a"));
+  // Adding the same runs again is refused, and the store keeps what it had.
+  const CliResult again = run("merge --add --out " + quoted(path("a")) + " " + quoted(path("b")));
+  EXPECT_EQ(again.status, 2);
+  expect_same_results(path("whole"), path("a"));
 }
 
 TEST_F(Study, AStoreRefusesOtherSettingsAndAcceptsMoreRuns) {

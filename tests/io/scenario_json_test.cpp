@@ -45,6 +45,43 @@ constexpr const char* kSpecExample = R"({ "field": {"size_m": 500, "cell_m": 5},
   "uavs":  [ {"id": "a", "start": [100, 250], "heading_deg": 90,
               "waypoints": [[400, 250], [400, 400]]} ] })";
 
+// What the file states wins over the defaults, but for the keys given explicitly (--set): then
+// the default wins, for the field and for every UAV, one that states its own speed included.
+TEST(ParseScenario, AGivenDefaultWinsOverTheFile) {
+  const std::string text = R"({ "field": {"size_m": 500, "cell_m": 5},
+    "uav": {"speed_mps": 5, "max_turn_rate_dps": 22},
+    "uavs": [{"id": "a", "start": [100, 250], "waypoints": [[400, 250]]},
+             {"id": "b", "start": [400, 100], "speed_mps": 7, "max_turn_rate_dps": 30,
+              "waypoints": [[100, 100]]}]})";
+  WorldDefaults d;
+  d.field_size_m = 800.0;
+  d.cell_m = 10.0;
+  d.speed_mps = 9.0;
+  d.max_turn_rate_dps = 15.0;
+  const Scenario file = parse_scenario(text, d, "t.json");
+  EXPECT_EQ(file.field.size_m, 500.0);
+  EXPECT_EQ(file.uavs[0].spec.speed_mps, 5.0);
+  EXPECT_EQ(file.uavs[1].spec.speed_mps, 7.0);
+
+  const std::vector<std::string> given{"speed_mps", "field_size_m"};
+  const Scenario set = parse_scenario(text, d, "t.json", given);
+  EXPECT_EQ(set.field.size_m, 800.0);
+  EXPECT_EQ(set.field.cell_m, 5.0);  // not given: the file's
+  EXPECT_EQ(set.uavs[0].spec.speed_mps, 9.0);
+  EXPECT_EQ(set.uavs[1].spec.speed_mps, 9.0);
+  EXPECT_NEAR(set.uavs[0].spec.max_turn_rate_rad_s, deg_to_rad(22.0), 1e-15);
+  EXPECT_NEAR(set.uavs[1].spec.max_turn_rate_rad_s, deg_to_rad(30.0), 1e-15);
+
+  // A given field too small for the file's points is refused, naming the point.
+  d.field_size_m = 300.0;
+  try {
+    (void)parse_scenario(text, d, "t.json", given);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("uavs[0]"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ParseScenario, AcceptsTheSpecExample) {
   const Scenario s = parse(kSpecExample);
   EXPECT_EQ(s.field.size_m, 500.0);

@@ -1,0 +1,138 @@
+// What a new user meets on a first afternoon (issue 20): no silent override, no broken promise.
+// Each case is a command a user would type, checked through the real binary.
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "e2e/cli.hpp"
+
+namespace uavca::e2e {
+namespace {
+
+class FirstAfternoon : public CliTest {};
+
+double mean_speed_mps(const nlohmann::json& trace) {
+  double sum = 0.0;
+  for (const auto& u : trace["uavs"]) sum += u["speed_mps"].get<double>();
+  return sum / double(trace["uavs"].size());
+}
+
+// The speed the UAVs flew at, from the metrics alone: each one that finished flew its distance
+// in its completion time at a constant speed. The lowest and the highest of them.
+std::pair<double, double> flown_speeds_mps(const nlohmann::json& metrics) {
+  double lo = 1e9, hi = 0.0;
+  for (const auto& u : metrics["uavs"]) {
+    if (u["completion_time_s"].is_null()) continue;
+    const double v = u["distance_flown_m"].get<double>() / u["completion_time_s"].get<double>();
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return {lo, hi};
+}
+
+// A generated file states its field and its UAVs; an explicit --set wins over it, a preset does
+// not, and the trace records what was flown either way (issue 20, point 1).
+TEST_F(FirstAfternoon, AnExplicitSetWinsOverTheFileAndTheTraceSaysWhatWasFlown) {
+  const std::string s = path("s.json");
+  ASSERT_EQ(run("generate --uavs 4 --field 500 --seed 3 -o " + quoted(s)).status, 0);
+  const std::string plain = path("plain.json"), fast = path("fast.json"), auburn = path("a.json");
+  ASSERT_EQ(run("simulate " + quoted(s) + " --planner none --trace " + quoted(plain)).status, 0);
+  ASSERT_EQ(
+      run("simulate " + quoted(s) + " --planner none --set speed_mps=10 --trace " + quoted(fast))
+          .status,
+      0);
+  const auto p = nlohmann::json::parse(read_all(plain));
+  const auto f = nlohmann::json::parse(read_all(fast));
+  EXPECT_EQ(mean_speed_mps(p), 5.0);
+  EXPECT_EQ(mean_speed_mps(f), 10.0);
+  EXPECT_EQ(f["params"]["speed_mps"], "10");
+  // The --set was flown, not only recorded (a tick's worth of slack: 0.1 s of a 20 s flight).
+  EXPECT_NEAR(flown_speeds_mps(f["metrics"]).first, 10.0, 0.1);
+  EXPECT_NEAR(flown_speeds_mps(f["metrics"]).second, 10.0, 0.1);
+  EXPECT_NEAR(flown_speeds_mps(p["metrics"]).first, 5.0, 0.05);
+
+  // The auburn preset's 11.176 m/s does not override the file's 5 m/s, and says so.
+  const CliResult a =
+      run("simulate " + quoted(s) + " --planner none --preset auburn --trace " + quoted(auburn));
+  ASSERT_EQ(a.status, 0) << a.err;
+  const auto t = nlohmann::json::parse(read_all(auburn));
+  EXPECT_EQ(mean_speed_mps(t), 5.0);
+  // The test bed's own update steps longitude as at its 11.176 m/s whatever the plane's speed
+  // (testbed_literal_step, bug for bug): flown, so said too.
+  EXPECT_NE(a.err.find("testbed_literal_step"), std::string::npos) << a.err;
+  EXPECT_EQ(t["params"]["speed_mps"], "5") << "the trace records what was flown";
+  EXPECT_NE(a.err.find("speed_mps 5 (preset auburn: 11.176)"), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find("--set"), std::string::npos) << a.err;
+  // ... and with --set the preset's value is flown.
+  const auto set = run_json("simulate " + quoted(s) +
+                            " --planner none --preset auburn --set speed_mps=11.176 --json");
+  EXPECT_NEAR(flown_speeds_mps(set).first, 11.176, 0.12);
+}
+
+// A planner's own parameter, given for a run that does not fly that planner, is named as its, not
+// as unknown (point 3); a key no planner has is still unknown.
+TEST_F(FirstAfternoon, APlannersParameterForARunWithoutItSaysWhoseItIs) {
+  const std::string s = path("s.json");
+  ASSERT_EQ(run("generate --uavs 2 --field 500 --seed 3 -o " + quoted(s)).status, 0);
+  const CliResult orca = run("simulate " + quoted(s) + " --planner none --set orca.radius_m=20");
+  EXPECT_EQ(orca.status, 2);
+  EXPECT_NE(orca.err.find("'orca.radius_m' is a parameter of orca, which this run does not fly "
+                          "(it flies none)"),
+            std::string::npos)
+      << orca.err;
+  const CliResult alpha =
+      run("study --planners none,orca --scenarios 1 --uavs 2 --no-report "
+          "--set alpha=4 --out " +
+          quoted(path("st")));
+  EXPECT_EQ(alpha.status, 2);
+  EXPECT_NE(alpha.err.find("'astar.alpha' is a parameter of astar-conservative, astar-adaptive"),
+            std::string::npos)
+      << alpha.err;
+  EXPECT_FALSE(fs::exists(path("st"))) << "refused before any work";
+  const CliResult typo = run("simulate " + quoted(s) + " --planner none --set orca.radius=20");
+  EXPECT_NE(typo.err.find("unknown parameter 'orca.radius'"), std::string::npos) << typo.err;
+}
+
+// A number out of range on the command line is named with what was expected and what was given,
+// not with a 300-digit bound or "Could not convert" (point 8).
+TEST_F(FirstAfternoon, ANumberOutOfRangeSaysWhatIsExpected) {
+  const std::string out = quoted(path("x.json"));
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"generate --uavs 0 -o " + out, "--uavs: expected a whole number from 1 to"},
+      {"generate --uavs 99999999999 -o " + out, "got '99999999999'"},
+      {"generate --uavs 2.5 -o " + out, "--uavs: expected a whole number"},
+      {"generate --field -3 -o " + out, "--field: expected a number greater than 0, got '-3'"},
+      {"generate --density nan -o " + out, "--density: expected a number greater than 0"},
+      {"simulate x.json --threads 0", "--threads: expected a whole number from 1 to 1024"},
+      {"replay x.json --max-mb -1", "--max-mb: expected a number in [0, 1000000], got '-1'"},
+  };
+  for (const auto& [args, says] : cases) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("17976931348623157"), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("Could not convert"), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("x.json")));
+}
+
+// Several planners with --trace or --html write one file each, named by the planner (point 10).
+TEST_F(FirstAfternoon, SeveralPlannersWriteOneTraceEach) {
+  const std::string s = path("s.json");
+  ASSERT_EQ(run("generate --uavs 4 --field 500 --seed 3 -o " + quoted(s)).status, 0);
+  const CliResult r = run("simulate " + quoted(s) + " --planner none,orca --trace " +
+                          quoted(path("t.json")) + " --html " + quoted(path("r.html")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(fs::exists(path("t.json")));
+  for (const char* planner : {"none", "orca"}) {
+    const std::string trace = path(std::string("t.") + planner + ".json");
+    ASSERT_TRUE(fs::exists(trace)) << trace;
+    EXPECT_EQ(nlohmann::json::parse(read_all(trace))["planner"], planner);
+    EXPECT_TRUE(fs::exists(path(std::string("r.") + planner + ".html"))) << planner;
+    EXPECT_NE(r.err.find(trace), std::string::npos) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace uavca::e2e
