@@ -60,9 +60,7 @@ PlannerEntry astar_entry(HeuristicKind kind) {
   e.source = "thesis 3.2-3.3";
   e.params = table.describe(AstarParams{});
   e.aliases = bare_astar_aliases(e.params);
-  e.accepts = [&table](std::string_view key) {
-    return table.has(key) || table.has(canonical_planner_key(key));
-  };
+  e.accepts = [&table](std::string_view key) { return table.has(canonical_planner_key(key)); };
   e.make = [kind, &table](std::span<const ParamOverride> overrides,
                           const PlannerContext&) -> PlannerFactory {
     AstarParams params;
@@ -264,13 +262,6 @@ std::string canonical_planner_key(std::string_view key) {
     }
   }
   return std::string(key);
-}
-
-std::vector<ParamOverride> canonical_planner_overrides(std::span<const ParamOverride> overrides) {
-  std::vector<ParamOverride> out;
-  out.reserve(overrides.size());
-  for (const ParamOverride& o : overrides) out.push_back({canonical_planner_key(o.key), o.value});
-  return out;
 }
 
 const PlannerEntry* find_planner(std::string_view name) {

@@ -60,8 +60,6 @@ struct PlannerEntry {
 // The name a planner parameter's key stands for: an alias's name (`alpha`: `astar.alpha`), any
 // other key itself. A study records its planner parameters by these names.
 [[nodiscard]] std::string canonical_planner_key(std::string_view key);
-[[nodiscard]] std::vector<ParamOverride> canonical_planner_overrides(
-    std::span<const ParamOverride> overrides);
 // The names of the planners that plan independently, comma-separated (the --threads help).
 [[nodiscard]] std::string independent_planner_names();
 

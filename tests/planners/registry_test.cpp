@@ -143,8 +143,6 @@ TEST(Registry, TheBareAstarKeysAreAliasesOfThePrefixedOnes) {
   EXPECT_EQ(canonical_planner_key("dijkstra.node_budget"), "dijkstra.node_budget");
   EXPECT_EQ(canonical_planner_key("apf.influence_m"), "apf.influence_m");
   EXPECT_EQ(canonical_planner_key("lookahead_s"), "lookahead_s");  // not a planner's
-  EXPECT_EQ(canonical_planner_overrides(std::vector<ParamOverride>{{"beta", "2"}}).front().key,
-            "astar.beta");
 
   for (const char* name : {"astar-conservative", "astar-aggressive", "astar-adaptive"}) {
     const PlannerEntry& e = *find_planner(name);
