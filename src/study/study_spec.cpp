@@ -41,9 +41,29 @@ void check_study_limits(const StudySpec& spec, const Preset& preset) {
         check_run_limits(std::size_t(n), {f, preset.world.cell_m}, preset.sim, false);
       }
     }
+    check_scenarios_can_be_drawn(spec, preset);
   }
   for (const auto& c : spec.courses) {
     check_run_limits(c.scenario.uavs.size(), c.scenario.field, preset.sim, false);
+  }
+}
+
+void check_scenarios_can_be_drawn(const StudySpec& spec, const Preset& preset) {
+  if (spec.uav_counts.empty()) return;
+  // Nesting: the smaller counts are the first UAVs of the largest draw, so if it can be drawn,
+  // so can they. Drawing them all now costs little and refuses before any run is stored.
+  const int most = *std::max_element(spec.uav_counts.begin(), spec.uav_counts.end());
+  for (const double f : spec.fields_m) {
+    for (int s = 0; s < spec.scenarios; ++s) {
+      try {
+        (void)study_scenario(preset, f, most, scenario_seed(spec.seed, s));
+      } catch (const InputError& e) {
+        char where[96];
+        std::snprintf(where, sizeof where, "scenario %d of the %g m field with %d UAVs: ", s, f,
+                      most);
+        throw InputError(where + std::string(e.what()));
+      }
+    }
   }
 }
 

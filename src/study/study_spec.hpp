@@ -56,6 +56,10 @@ void check_grid(StudySpec& spec);
 // itself: its run list is allocated whole.
 void check_study_limits(const StudySpec& spec, const Preset& preset);
 
+// Refuses, naming the configuration, a grid whose generator cannot keep its promises for some
+// scenario (starts too crowded for their separation, legs too long for the field).
+void check_scenarios_can_be_drawn(const StudySpec& spec, const Preset& preset);
+
 // Every run of the grid in its fixed order: field, UAV count, scenario, planner; with courses,
 // course (in the given order), planner.
 [[nodiscard]] std::vector<RunKey> enumerate_runs(const StudySpec& spec);

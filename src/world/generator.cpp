@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "core/angle.hpp"
+#include "core/error.hpp"
 #include "core/limits.hpp"
 #include "core/rng.hpp"
 
@@ -26,7 +28,7 @@ const ParamTable<GeneratorParams>& GeneratorParams::table() {
         .real("min_start_separation_m", &GeneratorParams::min_start_separation_m, "m", 0, 1e5,
               "minimum distance between generated starts (0 = the bare draw)")
         .integer("start_tries", &GeneratorParams::start_tries, "", 1, 1000000,
-                 "draws of a start before the separation rule gives up")
+                 "draws of a start before the generator refuses: no room for it")
         .real("noncooperative_fraction", &GeneratorParams::noncooperative_fraction, "", 0, 1,
               "share of the UAVs that never avoid and share no intent, spread evenly");
     return p;
@@ -46,6 +48,19 @@ bool inside(Vec2 p, double lo, double hi) {
   return p.x >= lo && p.y >= lo && p.x <= hi && p.y <= hi;
 }
 
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g m", v);
+  return buf;
+}
+
+// The corner of the square [lo, hi]^2 farthest from p: at least half the square's diagonal
+// away, so a leg no longer than that fits toward it from anywhere.
+Vec2 farthest_corner(Vec2 p, double lo, double hi) {
+  const double mid = 0.5 * (lo + hi);
+  return {p.x < mid ? hi : lo, p.y < mid ? hi : lo};
+}
+
 }  // namespace
 
 Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_count,
@@ -59,6 +74,19 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
   const double lo = margin;
   const double hi = field.size_m - margin;
   const Vec2 centre{0.5 * field.size_m, 0.5 * field.size_m};
+  // What the generator promises (every leg at least leg_m, starts min_start_separation_m
+  // apart, a scenario simulate accepts) it keeps, or it refuses with the reason.
+  if (field.cell_m > field.size_m) {
+    throw InputError("a " + metres(field.size_m) + " field is smaller than one grid cell (cell_m " +
+                     metres(field.cell_m) + "); enlarge the field or lower cell_m");
+  }
+  const double longest_fitting_leg_m = (hi - lo) / std::sqrt(2.0);
+  if (params.leg_m > longest_fitting_leg_m) {
+    throw InputError("legs of " + metres(params.leg_m) + " do not fit in a " +
+                     metres(field.size_m) + " field: from its centre no leg longer than " +
+                     metres(std::floor(longest_fitting_leg_m)) + " stays " +
+                     metres(margin) + " inside the edge; lower leg_m or enlarge the field");
+  }
 
   // Starts bucketed by the separation distance, so that the separation check looks at the
   // 3 x 3 neighbouring buckets instead of every earlier UAV.
@@ -83,9 +111,17 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
     uav.id = "u";
     uav.id += std::to_string(n);
     uav.spec = spec;
-    for (int attempt = 0; attempt < params.start_tries; ++attempt) {
+    bool placed = false;
+    for (int attempt = 0; attempt < params.start_tries && !placed; ++attempt) {
       uav.start = to_mm({rng.uniform(lo, hi), rng.uniform(lo, hi)});
-      if (clear_of_others(uav.start)) break;
+      placed = clear_of_others(uav.start);
+    }
+    if (!placed) {
+      throw InputError("cannot place " + std::to_string(uav_count) + " starts " +
+                       metres(params.min_start_separation_m) + " apart in a " +
+                       metres(field.size_m) + " field (start " + std::to_string(n + 1) +
+                       " found no room in " + std::to_string(params.start_tries) +
+                       " draws); lower min_start_separation_m or enlarge the field");
     }
     starts[std::size_t(bucket_of(uav.start.x)) * std::size_t(buckets) +
            std::size_t(bucket_of(uav.start.y))]
@@ -102,10 +138,17 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
         found = inside(next, lo, hi);
       }
       if (!found) {
-        // Every random direction left the field: head for the centre, which always stays in.
+        // Every random direction left the field: head for the centre, which always stays in,
+        // or, nearer the centre than a leg, for the farthest corner, at least a leg_m away.
         const Vec2 to_centre = centre - from;
         const double d = norm(to_centre);
-        next = to_mm(d > leg ? from + to_centre * (leg / d) : centre);
+        if (d > leg) {
+          next = to_mm(from + to_centre * (leg / d));
+        } else {
+          const Vec2 to_corner = farthest_corner(from, lo, hi) - from;
+          const double c = norm(to_corner);
+          next = to_mm(from + to_corner * (std::min(leg, c) / c));
+        }
       }
       uav.waypoints.push_back(next);
       from = next;

@@ -23,7 +23,7 @@ struct GeneratorParams {
   double edge_margin_m = 15.0;
   // A UAV does not enter the airspace inside another's protected zone (SPEC 2); 0 = bare draw.
   double min_start_separation_m = 30.0;
-  // Draws of a start before the separation rule gives up (then the last draw is kept).
+  // Draws of a start before the generator gives up and refuses: no room for one more start.
   int start_tries = 1000;
   // This share of the UAVs is non-cooperative, spread evenly through the draw order (with 0.5,
   // every second UAV), so that the N-UAV scenario stays the first N of a larger one and the

@@ -134,5 +134,33 @@ TEST_F(FirstAfternoon, SeveralPlannersWriteOneTraceEach) {
   }
 }
 
+// The generator keeps what it promises or refuses with the reason, before any file is written
+// or any run stored (point 2).
+TEST_F(FirstAfternoon, TheGeneratorRefusesWhatItCannotKeep) {
+  const std::string out = path("g.json");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"generate --uavs 300 --field 500 -o " + quoted(out),
+       "cannot place 300 starts 30 m apart in a 500 m field"},
+      {"generate --uavs 3 --field 1 -o " + quoted(out),
+       "a 1 m field is smaller than one grid cell"},
+      {"generate --uavs 3 --field 20 -o " + quoted(out), "legs of 50 m do not fit in a 20 m field"},
+      {"study --uavs 200 --fields 500 --scenarios 2 --planners none --no-report --out " +
+           quoted(path("st")),
+       "scenario 0 of the 500 m field with 200 UAVs: cannot place 200 starts"},
+  };
+  for (const auto& [args, says] : cases) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << "\n" << r.err;
+  }
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_FALSE(fs::exists(path("st") + "/results.sqlite"));
+  // With the separation lowered, as the message says, the same draw is written.
+  EXPECT_EQ(
+      run("generate --uavs 300 --field 500 --set min_start_separation_m=10 -o " + quoted(out))
+          .status,
+      0);
+}
+
 }  // namespace
 }  // namespace uavca::e2e

@@ -155,13 +155,83 @@ TEST(Generator, IdsSpecAndParameters) {
   EXPECT_EQ(ids, (std::set<std::string>{"u0", "u1", "u2", "u3", "u4"}));
 }
 
-TEST(Generator, TinyFieldFallsBackToTheCentre) {
-  // A 40 m field (margin shrinks to 10 m) cannot hold a 50 m leg: every waypoint is the centre.
-  const Scenario s = generate_scenario({40.0, 5.0}, UavSpec{}, 3, 1, GeneratorParams{});
-  for (const auto& u : s.uavs) {
-    EXPECT_GE(u.start.x, 10.0);
-    EXPECT_LE(u.start.x, 30.0);
-    for (const Vec2 wp : u.waypoints) EXPECT_EQ(wp, (Vec2{20.0, 20.0}));
+// The generator keeps its promises or refuses with the reason (issue 20, point 2).
+std::string refusal_of(const Field& field, int uavs, const GeneratorParams& params) {
+  try {
+    (void)generate_scenario(field, UavSpec{}, uavs, 1, params);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Generator, RefusesAFieldWhereNoLegFits) {
+  // A 20 m field keeps 5 m margins: from its centre no 50 m leg stays inside (it used to put
+  // every waypoint on the centre).
+  const std::string why = refusal_of({20.0, 5.0}, 3, GeneratorParams{});
+  EXPECT_NE(why.find("legs of 50 m do not fit in a 20 m field"), std::string::npos) << why;
+  EXPECT_NE(why.find("lower leg_m or enlarge the field"), std::string::npos) << why;
+  // 40 m leaves a 20 m square: half its diagonal, 14 m, is still short of a leg.
+  EXPECT_FALSE(refusal_of({40.0, 5.0}, 3, GeneratorParams{}).empty());
+  // The shortest field that fits the thesis's 50 m legs: margin 15 m, square side 50 * sqrt(2).
+  EXPECT_EQ(refusal_of({30.0 + 50.0 * std::sqrt(2.0) + 0.01, 5.0}, 3, GeneratorParams{}), "");
+}
+
+TEST(Generator, RefusesAFieldSmallerThanAGridCell) {
+  // It used to write a file that simulate then refused (cell_m larger than the field).
+  GeneratorParams params;
+  params.leg_m = 0.2;
+  const std::string why = refusal_of({1.0, 5.0}, 1, params);
+  EXPECT_NE(why.find("a 1 m field is smaller than one grid cell (cell_m 5 m)"), std::string::npos)
+      << why;
+}
+
+TEST(Generator, RefusesStartsTooCrowdedForTheirSeparation) {
+  // 200 discs of 15 m radius by random sequential addition jam near 190 in 470 m (a packing
+  // density of about 0.55); the generator used to keep the last draw, 6.8 m from another.
+  const std::string why = refusal_of({500.0, 5.0}, 200, GeneratorParams{});
+  EXPECT_NE(why.find("cannot place 200 starts 30 m apart in a 500 m field"), std::string::npos)
+      << why;
+  EXPECT_NE(why.find("lower min_start_separation_m or enlarge the field"), std::string::npos);
+  GeneratorParams bare;
+  bare.min_start_separation_m = 0.0;
+  EXPECT_EQ(refusal_of({500.0, 5.0}, 300, bare), "");
+}
+
+TEST(Generator, CrowdedButPossibleStartsAllKeepTheirSeparation) {
+  // Checked pair by pair, not through the generator's buckets.
+  const GeneratorParams params;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const Scenario s = generate_scenario({500.0, 5.0}, UavSpec{}, 120, seed, params);
+    double closest = 1e9;
+    for (std::size_t i = 0; i < s.uavs.size(); ++i) {
+      for (std::size_t j = i + 1; j < s.uavs.size(); ++j) {
+        closest = std::min(closest, distance(s.uavs[i].start, s.uavs[j].start));
+      }
+    }
+    EXPECT_GE(closest, 30.0) << "seed " << seed;
+  }
+}
+
+TEST(Generator, EveryLegIsAtLeastLegMWhereLegsBarelyFit) {
+  // 2 km legs in a 2.5 km field (the airspace preset at 64 UAVs per km2): random directions
+  // often leave the field, and the fallback toward the centre used to give legs of 0 m.
+  GeneratorParams params;
+  params.leg_m = 500.0;
+  params.leg_max_m = 2000.0;
+  const Field field{2500.0, 5.0};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const Scenario s = generate_scenario(field, UavSpec{}, 400, seed, params);
+    for (const auto& u : s.uavs) {
+      Vec2 from = u.start;
+      for (const Vec2 w : u.waypoints) {
+        EXPECT_GE(distance(from, w), 500.0 - 2e-3) << u.id;
+        EXPECT_LE(distance(from, w), 2000.0 + 2e-3) << u.id;
+        EXPECT_GE(std::min(w.x, w.y), 15.0 - 1e-3) << u.id;
+        EXPECT_LE(std::max(w.x, w.y), 2485.0 + 1e-3) << u.id;
+        from = w;
+      }
+    }
   }
 }
 
