@@ -29,6 +29,7 @@
 #include "study/study_presets.hpp"
 #include "study/study_runner.hpp"
 #include "study/study_settings.hpp"
+#include "world/short_legs.hpp"
 #include "study_ranks.hpp"
 
 namespace uavca::app {
@@ -189,6 +190,11 @@ int run_study_command(StudyOptions& o) {
                        " does not apply");
     }
     spec.courses = read_course_folder(o.courses, preset.world);
+    for (const auto& c : spec.courses) {
+      const std::string legs = describe_short_legs(
+          short_legs(c.scenario, preset.sim.acceptance_radius_m), preset.sim.acceptance_radius_m);
+      if (!legs.empty()) std::fprintf(stderr, "study: %s: %s\n", c.name.c_str(), legs.c_str());
+    }
     spec.courses_folder = std::filesystem::absolute(o.courses).lexically_normal().string();
   }
   check_study_limits(spec, preset);

@@ -13,6 +13,7 @@
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
 #include "sim/testbed_geometry.hpp"
+#include "world/short_legs.hpp"
 
 namespace uavca::app {
 
@@ -62,8 +63,7 @@ Scenario read_run_scenario(const std::string& file, Preset& preset) {
   if (!scenario.uavs.empty()) {
     flown.speed_mps = scenario.uavs.front().spec.speed_mps;
     // In degrees as the file or the preset wrote it, not the round trip through radians.
-    const double dps =
-        std::round(rad_to_deg(scenario.uavs.front().spec.max_turn_rate_rad_s) * 1e9) / 1e9;
+    const double dps = degrees_as_given(scenario.uavs.front().spec.max_turn_rate_rad_s);
     if (std::abs(dps - preset.world.max_turn_rate_dps) > 1e-9 * dps) flown.max_turn_rate_dps = dps;
   }
   std::string differs;
@@ -88,6 +88,12 @@ Scenario read_run_scenario(const std::string& file, Preset& preset) {
               << format_number(kTestbedSpeed_mps)
               << " m/s whatever its speed, as the test bed does (--set "
                  "testbed_literal_step=false steps it at its own)\n";
+  }
+  if (const std::string legs =
+          describe_short_legs(short_legs(scenario, preset.sim.acceptance_radius_m),
+                              preset.sim.acceptance_radius_m);
+      !legs.empty()) {
+    std::cerr << "uavca: " << file << ": " << legs << "\n";
   }
   preset.world = flown;
   return scenario;

@@ -8,7 +8,7 @@ function(uavca_module name)
 endfunction()
 
 uavca_module(core SOURCES core/rng.cpp core/angle.cpp core/params.cpp core/atomic_file.cpp core/limits.cpp)
-uavca_module(world SOURCES world/field.cpp world/kinematics.cpp world/mission.cpp world/turning_points.cpp world/generator.cpp
+uavca_module(world SOURCES world/field.cpp world/kinematics.cpp world/mission.cpp world/turning_points.cpp world/generator.cpp world/short_legs.cpp
              DEPS uavca::core)
 uavca_module(detect SOURCES detect/cpa.cpp detect/conflict_detector.cpp detect/spatial_grid.cpp DEPS uavca::world)
 uavca_module(plan SOURCES plan/planner.cpp plan/intent.cpp DEPS uavca::detect)

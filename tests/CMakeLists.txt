@@ -39,7 +39,7 @@ uavca_test(uavca_core_test
 
 uavca_test(uavca_world_test
   SOURCES world/field_test.cpp world/kinematics_test.cpp world/mission_test.cpp
-          world/generator_test.cpp world/turning_points_test.cpp
+          world/generator_test.cpp world/turning_points_test.cpp world/short_legs_test.cpp
   DEPS uavca::world)
 
 uavca_test(uavca_detect_test
@@ -79,7 +79,7 @@ uavca_test(uavca_study_test SOURCES study/study_spec_test.cpp study/study_resume
 uavca_test(uavca_io_test
   SOURCES io/scenario_json_test.cpp io/result_json_test.cpp io/trace_json_test.cpp io/course_file_test.cpp io/qgc_wpl_test.cpp io/kml_test.cpp
           io/replay_pack_test.cpp io/results_store_test.cpp
-  DEPS uavca::io uavca::planners ZLIB::ZLIB PkgConfig::GEOGRAPHICLIB)
+  DEPS uavca::io uavca::planners ZLIB::ZLIB PkgConfig::GEOGRAPHICLIB SQLite::SQLite3)
 
 uavca_test(uavca_e2e_test
   SOURCES e2e/cli_test.cpp e2e/encounters_test.cpp e2e/bad_input_test.cpp e2e/study_test.cpp

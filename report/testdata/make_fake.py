@@ -42,7 +42,7 @@ COLUMNS = os.path.join(HERE, "columns.json")      # a copy of what `uavca study`
 # `cooperative` when it has one); every one must be in columns.json
 RUN_COLS = ["run_id", "field_m", "uavs", "scenario", "scenario_seed", "planner", "crash_rule",
             "crashes", "crashed_uavs", "conflicts", "survival_rate", "deviation_ratio_mean",
-            "deviation_ratio_max", "min_separation_m", "missions_completed",
+            "deviation_ratio_max", "deviation_ratio_pooled", "min_separation_m", "missions_completed",
             "time_to_complete_s_mean", "duration_s", "planner_calls", "plan_time_ms_p50",
             "plan_time_ms_p99", "plan_time_ms_max", "nodes_expanded", "fallbacks",
             "boundary_clamps"]
@@ -160,6 +160,7 @@ def main():
                         crashed[i] = crashed[j] = True
                         pairs += 1
                     rows, devs, dist_tot = [], [], 0.0
+                    done_flown = done_straight = 0.0     # the pooled ratio's totals
                     calls_tot = fb_tot = 0
                     ctimes = []
                     for u in range(n):
@@ -181,6 +182,8 @@ def main():
                             ct = float(round(flown / 5.0, 1))
                             ctimes.append(ct)
                             devs.append(ratio)
+                            done_flown += flown
+                            done_straight += straight
                             rows.append([run_id, u, f"u{u}", 0, None, 4, 4, 1, ct, flown,
                                          straight, ratio, calls, fb, coop[u]])
                         dist_tot += flown
@@ -198,6 +201,7 @@ def main():
                         (n - ncr) / n,
                         float(np.mean(devs)) if devs else None,
                         float(np.max(devs)) if devs else None,
+                        done_flown / done_straight if devs else None,
                         float(rng.uniform(0.5, 4.5) if ncr else rng.uniform(5, 60)),
                         len(devs), float(np.mean(ctimes)) if ctimes else None,
                         max(ctimes) if ctimes else 40.0, calls_tot, pt50, pt50 * 4,

@@ -140,7 +140,8 @@ def write_hand_study(d, coop_column=True, all_cooperative=False):
                     row.append(1 if all_cooperative or u % 2 == 0 else 0)
                 uavs.append(row)
             runs.append([rid, 500.0, 4, s, 1000 + s, p, "distance", len(cr) // 2, len(cr), 3 * len(cr) + 1,
-                         (4 - len(cr)) / 4, sum(devs) / len(devs), max(devs), 2.0 if cr else 40.0,
+                         (4 - len(cr)) / 4, sum(devs) / len(devs), max(devs),
+                         sum(devs) / len(devs), 2.0 if cr else 40.0,
                          4 - len(cr), 41.0, 45.0, 0 if p == "none" else 48, 0.0 if p == "none" else 0.5,
                          0.0 if p == "none" else 2.0, 0.0 if p == "none" else 3.0, 0, 0, 0])
     make_fake.write_tables(d, runs, uavs, coop_column)

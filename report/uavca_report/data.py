@@ -27,7 +27,9 @@ READS = {
              "number": ("field_m", "uavs", "scenario", "crashed_uavs", "conflicts", "survival_rate",
                         "deviation_ratio_mean", "deviation_ratio_max", "planner_calls",
                         "plan_time_ms_p50", "plan_time_ms_p99", "plan_time_ms_max"),
-             "optional": {}},
+             # a study from before the pooled ratio: its runs have none (the results store
+             # gives one to its runs when it is opened again)
+             "optional": {"deviation_ratio_pooled": None}},
     "uavs": {"text": ("run_id",),
              "number": ("uav_index", "crashed", "deviation_ratio"),
              # 0: flies its mission, never avoids, shares no intent; a study from before

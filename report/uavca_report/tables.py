@@ -14,6 +14,8 @@ TABLE_METRICS = [
     ("crashed_uavs", "Crashed UAVs per run", "UAVs", 2),
     ("survival_rate", "Survival rate", "fraction of the UAVs", 3),
     ("deviation_ratio_mean", "Deviation ratio (mean over the UAVs that completed)", "flown / straight", 3),
+    ("deviation_ratio_pooled", "Deviation ratio (pooled: total flown / total straight length of the UAVs "
+     "that completed)", "flown / straight", 3),
     ("plan_time_ms_p99", "Planning time, 99th percentile of a run's planner calls", "ms", 3),
 ]
 METRIC_DEC = {m[0]: m[3] for m in TABLE_METRICS}

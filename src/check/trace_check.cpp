@@ -984,6 +984,8 @@ class Checker {
     }
     int crashed = 0, completed = 0;
     double time_sum = 0.0, ratio_sum = 0.0, ratio_tol_sum = 0.0, ratio_tol_max = 0.0;
+    // The pooled ratio's totals: flown (to the last waypoint), straight, and the tolerance.
+    double pooled_flown = 0.0, pooled_straight = 0.0, pooled_tol_m = 0.0;
     int ratios = 0;
     std::optional<double> ratio_max;
     for (std::size_t i = 0; i < uavs_.size(); ++i) {
@@ -1070,6 +1072,9 @@ class Checker {
         ratio_tol = (dist_tol + kPointSlack_m) / straight;
         ratio_sum += *ratio;
         ratio_tol_sum += ratio_tol;
+        pooled_flown += distance_m_[i] + sep(at_end, last_wp);
+        pooled_straight += straight;
+        pooled_tol_m += dist_tol + kPointSlack_m;
         ++ratios;
         if (!ratio_max || *ratio > *ratio_max) {
           ratio_max = ratio;
@@ -1110,6 +1115,12 @@ class Checker {
          ratios > 0 ? std::optional<double>(ratio_sum / ratios) : std::nullopt,
          ratios > 0 ? ratio_tol_sum / ratios : 0.0, "the mean of the UAVs' tolerances");
     real("deviation_ratio_max", ratio_max, ratio_tol_max, "that UAV's tolerance");
+    if (metrics_.contains("deviation_ratio_pooled")) {  // not in traces from before it
+      real("deviation_ratio_pooled",
+           ratios > 0 ? std::optional<double>(pooled_flown / pooled_straight) : std::nullopt,
+           ratios > 0 ? pooled_tol_m / pooled_straight : 0.0,
+           "the UAVs' distance tolerances over the total straight length");
+    }
     real("duration_s", time_of(long(end_tick_)), kTimeSlack_s, "0.5 ms");
     real("min_separation_m",
          std::isfinite(min_separation_m_) ? std::optional<double>(min_separation_m_) : std::nullopt,

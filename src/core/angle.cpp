@@ -4,6 +4,8 @@
 
 namespace uavca {
 
+double degrees_as_given(double rad) { return std::round(rad_to_deg(rad) * 1e9) / 1e9; }
+
 double wrap_pi(double rad) {
   double r = std::remainder(rad, 2.0 * kPi);  // in [-pi, pi]
   if (r <= -kPi) r += 2.0 * kPi;

@@ -10,6 +10,10 @@ inline constexpr double kPi = std::numbers::pi;
 
 [[nodiscard]] constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
 [[nodiscard]] constexpr double rad_to_deg(double rad) { return rad * 180.0 / kPi; }
+// Degrees as a user gave them, for what is written out: a value in degrees that went through
+// radians comes back within an ulp or two (22 deg/s as 21.999999999999996), so it is rounded to
+// 1e-9 deg, far below anything given.
+[[nodiscard]] double degrees_as_given(double rad);
 
 // Wraps to (-pi, pi]: the signed smallest turn; positive is clockwise (a right turn).
 [[nodiscard]] double wrap_pi(double rad);

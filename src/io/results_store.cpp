@@ -77,14 +77,37 @@ std::string schema_sql() {
          ", PRIMARY KEY(run_id, uav_index));\n";
 }
 
-// "INSERT INTO table VALUES(?, ..., ?)" for `keys` key columns and the stored metric columns.
+// A table's column names in the schema's order, "a, b, c". Every statement names them, so a
+// column an older store was given later (ALTER TABLE appends it) is written and read by name.
+void add_names(std::string& out, std::span<const KeyColumn> keys) {
+  for (const auto& k : keys) out += std::string(out.empty() ? "" : ", ") + k.name;
+}
 template <class Row>
-std::string insert_sql(const char* table, std::size_t keys,
-                       std::span<const MetricColumn<Row>> columns) {
-  std::string out = std::string("INSERT INTO ") + table + " VALUES(?";
-  const auto n = std::ptrdiff_t(keys) + std::count_if(columns.begin(), columns.end(),
-                                                      [](const auto& c) { return c.stored; });
-  for (std::ptrdiff_t i = 1; i < n; ++i) out += ",?";
+void add_names(std::string& out, std::span<const MetricColumn<Row>> columns) {
+  for (const auto& c : columns) {
+    if (c.stored) out += std::string(out.empty() ? "" : ", ") + std::string(c.name);
+  }
+}
+std::string run_column_names() {
+  std::string out;
+  add_names(out, kRunKey);
+  add_names(out, run_metric_columns());
+  add_names(out, kRunCourse);
+  return out;
+}
+std::string uav_column_names() {
+  std::string out;
+  add_names(out, kUavKey);
+  add_names(out, uav_metric_columns());
+  return out;
+}
+
+// "INSERT INTO table(a, b) VALUES(?, ?)" for the named columns.
+std::string insert_sql(const char* table, const std::string& names) {
+  std::string out = std::string("INSERT INTO ") + table + "(" + names + ") VALUES(?";
+  for (const char c : names) {
+    if (c == ',') out += ",?";
+  }
   return out + ")";
 }
 
@@ -212,6 +235,10 @@ class Statement {
     sqlite3_clear_bindings(stmt_);
   }
   [[nodiscard]] int columns() const { return sqlite3_column_count(stmt_); }
+  [[nodiscard]] std::optional<double> real(int i) const {
+    if (sqlite3_column_type(stmt_, i) == SQLITE_NULL) return std::nullopt;
+    return sqlite3_column_double(stmt_, i);
+  }
   [[nodiscard]] std::string name(int i) const { return sqlite3_column_name(stmt_, i); }
   [[nodiscard]] std::string text(int i) const {
     const auto* t = sqlite3_column_text(stmt_, i);
@@ -289,6 +316,7 @@ ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") 
                        "' is a results store from before the policy_work column (its velocity "
                        "policies' nodes_expanded counts other things); use another folder");
     }
+    add_pooled_deviation_ratio();
     Statement get(db_, "SELECT value FROM meta WHERE key='format'");
     if (get.step()) {
       if (get.text(0) != kFormat) {
@@ -307,6 +335,44 @@ ResultsStore::ResultsStore(const fs::path& dir) : path_(dir / "results.sqlite") 
 }
 
 ResultsStore::~ResultsStore() { sqlite3_close(db_); }
+
+void ResultsStore::add_pooled_deviation_ratio() {
+  if (Statement(db_, "SELECT 1 FROM pragma_table_info('runs') WHERE name='deviation_ratio_pooled'")
+          .step()) {
+    return;
+  }
+  // A store from before the pooled ratio: it is worked out from the UAVs' rows, which hold each
+  // UAV's ratio and straight length exactly, by the function the simulator uses, so that the
+  // value is the one the run would have stored.
+  exec("BEGIN IMMEDIATE;");
+  try {
+    exec("ALTER TABLE runs ADD COLUMN deviation_ratio_pooled REAL;");
+    Statement uavs(db_,
+                   "SELECT run_id, deviation_ratio, straight_length_m FROM uavs "
+                   "ORDER BY run_id, uav_index");
+    Statement put(db_, "UPDATE runs SET deviation_ratio_pooled = ? WHERE run_id = ?");
+    std::string run;
+    std::vector<UavOutcome> outcomes;
+    const auto flush = [&] {
+      if (!run.empty()) put.bind(1, pooled_deviation_ratio(outcomes)).bind(2, run).run_and_reset();
+      outcomes.clear();
+    };
+    while (uavs.step()) {
+      if (uavs.text(0) != run) {
+        flush();
+        run = uavs.text(0);
+      }
+      UavOutcome& o = outcomes.emplace_back();
+      o.deviation_ratio = uavs.real(1);
+      o.straight_length_m = uavs.real(2).value_or(0.0);
+    }
+    flush();
+    exec("COMMIT;");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
 
 void ResultsStore::exec(const char* sql) const {
   char* error = nullptr;
@@ -352,10 +418,8 @@ std::size_t ResultsStore::run_count() const {
 void ResultsStore::add(std::span<const RunRecord> records) {
   exec("BEGIN IMMEDIATE;");
   try {
-    Statement run(
-        db_, insert_sql("runs", std::size(kRunKey) + std::size(kRunCourse), run_metric_columns())
-                 .c_str());
-    Statement uav(db_, insert_sql("uavs", std::size(kUavKey), uav_metric_columns()).c_str());
+    Statement run(db_, insert_sql("runs", run_column_names()).c_str());
+    Statement uav(db_, insert_sql("uavs", uav_column_names()).c_str());
     for (const auto& r : records) {
       const RunMetrics& m = r.metrics;
       const std::string id = r.key.id();
@@ -433,7 +497,10 @@ void ResultsStore::merge_from(const ResultsStore& other) {
     }
     exec("BEGIN IMMEDIATE;");
     try {
-      exec("INSERT INTO runs SELECT * FROM other.runs; INSERT INTO uavs SELECT * FROM other.uavs;");
+      const std::string runs = run_column_names(), uavs = uav_column_names();
+      exec(("INSERT INTO runs(" + runs + ") SELECT " + runs + " FROM other.runs; INSERT INTO uavs(" +
+            uavs + ") SELECT " + uavs + " FROM other.uavs;")
+               .c_str());
       exec("COMMIT;");
     } catch (...) {
       sqlite3_exec(db_, "ROLLBACK;", nullptr, nullptr, nullptr);
@@ -461,8 +528,9 @@ void ResultsStore::export_csv(const fs::path& dir) const {
     }
     write_file_atomically(file, out);
   };
-  dump("SELECT * FROM runs ORDER BY run_id", dir / "runs.csv");
-  dump("SELECT * FROM uavs ORDER BY run_id, uav_index", dir / "uavs.csv");
+  dump(("SELECT " + run_column_names() + " FROM runs ORDER BY run_id").c_str(), dir / "runs.csv");
+  dump(("SELECT " + uav_column_names() + " FROM uavs ORDER BY run_id, uav_index").c_str(),
+       dir / "uavs.csv");
   write_file_atomically(dir / "columns.json", columns_json());
 }
 

@@ -46,6 +46,8 @@ class ResultsStore final : public StudyStore {
   void export_csv(const std::filesystem::path& dir) const;
 
  private:
+  // Gives a store from before deviation_ratio_pooled the column, worked out from its UAV rows.
+  void add_pooled_deviation_ratio();
   void exec(const char* sql) const;
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;

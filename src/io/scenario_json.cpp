@@ -261,7 +261,7 @@ std::string scenario_to_json(const Scenario& scenario) {
   // Millimetres are the precision of a generated point; rounding keeps files readable. Degrees
   // are rounded where radians cannot hold them exactly (22 deg/s is 21.999999999999996 back).
   const auto mm = [](double v) { return std::round(v * 1000.0) / 1000.0; };
-  const auto deg = [](double rad) { return std::round(rad_to_deg(rad) * 1e9) / 1e9; };
+  const auto deg = degrees_as_given;
   doc["uav"] = {{"speed_mps", common.speed_mps},
                 {"max_turn_rate_dps", deg(common.max_turn_rate_rad_s)}};
   json uavs = json::array();

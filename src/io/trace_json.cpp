@@ -164,7 +164,7 @@ std::string trace_to_json(const Scenario& scenario, const Preset& preset, const 
       w.raw("[").number(m.waypoints[k].x).raw(",").number(m.waypoints[k].y).raw("]");
     });
     w.raw(",\"speed_mps\":").number(m.spec.speed_mps);
-    w.raw(",\"max_turn_rate_dps\":").number(rad_to_deg(m.spec.max_turn_rate_rad_s));
+    w.raw(",\"max_turn_rate_dps\":").number(degrees_as_given(m.spec.max_turn_rate_rad_s));
     w.raw(",\"samples\":{\"t\":");
     column([](const TraceSample& x) { return x.time_s; });
     w.raw(",\"x\":");

@@ -191,6 +191,11 @@ std::span<const RunColumn> run_metric_columns() {
           "deviation_ratio_max", "", kReal, true,
           "flown length / straight legs, largest of the UAVs that completed",
           "deviation_ratio_max"),
+      member_column<&M::deviation_ratio_pooled>(
+          "deviation_ratio_pooled", "", kReal, true,
+          "total flown length / total straight legs of the UAVs that completed: a mission of a "
+          "few metres weighs only its length",
+          "deviation_ratio_pooled"),
       member_column<&M::min_separation_m, true>("min_separation_m", "m", kReal, true,
                                                 "least distance between two airborne UAVs, ever",
                                                 "min_separation_m"),

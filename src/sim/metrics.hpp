@@ -57,6 +57,10 @@ struct RunMetrics {
   double survival_rate = 1.0;
   std::optional<double> deviation_ratio_mean;
   std::optional<double> deviation_ratio_max;
+  // Total flown over total straight length of the UAVs that completed: a mission of a few
+  // metres, whose ratio can be anything, weighs only its length (deviation_ratio_mean, SPEC 5,
+  // weighs it as much as a long one).
+  std::optional<double> deviation_ratio_pooled;
   // Least distance between any two airborne UAVs, ever; infinite with fewer than two UAVs.
   double min_separation_m = 0.0;
   int missions_completed = 0;
@@ -80,6 +84,12 @@ struct RunMetrics {
   std::vector<CrashEvent> crash_events;
   std::vector<UavOutcome> uavs;
 };
+
+// Total flown over total straight length of the UAVs with a deviation ratio, in their order;
+// none without one. Summed as ratio x straight length, so that the results store, which keeps
+// both per UAV, recomputes a run's value bit for bit.
+[[nodiscard]] std::optional<double> pooled_deviation_ratio(
+    const std::vector<UavOutcome>& uavs);
 
 // Nearest-rank percentile (q in [0, 1]) of unsorted samples; 0 for none.
 [[nodiscard]] double percentile(std::vector<double> samples, double q);

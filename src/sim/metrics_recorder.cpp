@@ -98,6 +98,7 @@ std::pair<RunMetrics, std::optional<Trace>> MetricsRecorder::finish(std::vector<
       int(std::count_if(metrics_.uavs.begin(), metrics_.uavs.end(),
                         [](const UavOutcome& o) { return o.deviation_ratio.has_value(); }));
   if (ratios > 0) metrics_.deviation_ratio_mean = ratio_sum / ratios;
+  metrics_.deviation_ratio_pooled = pooled_deviation_ratio(metrics_.uavs);
   if (metrics_.missions_completed > 0) {
     metrics_.time_to_complete_s_mean = time_sum / metrics_.missions_completed;
   }

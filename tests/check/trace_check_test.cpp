@@ -189,6 +189,19 @@ TEST(TraceCheck, CatchesChangedRecordedMetrics) {
     EXPECT_TRUE(names(check_trace(trace, "doctored"), "uavs[u1].distance_flown_m"));
   }
   {
+    // The pooled ratio is checked against the samples' totals; a trace from before it, without
+    // the key, is not faulted for lacking it.
+    json trace = original;
+    ASSERT_TRUE(trace["metrics"]["deviation_ratio_pooled"].is_number());
+    trace["metrics"]["deviation_ratio_pooled"] =
+        trace["metrics"]["deviation_ratio_pooled"].get<double>() + 0.001;
+    const TraceCheck check = check_trace(trace, "doctored");
+    ASSERT_EQ(check.disagreements.size(), 1u) << listing(check);
+    EXPECT_EQ(check.disagreements[0].metric, "deviation_ratio_pooled");
+    trace["metrics"].erase("deviation_ratio_pooled");
+    EXPECT_TRUE(check_trace(trace, "older").agrees()) << listing(check_trace(trace, "older"));
+  }
+  {
     // A UAV that never avoids although a conflict is predicted.
     json trace = original;
     bool changed = false;

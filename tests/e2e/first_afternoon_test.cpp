@@ -162,5 +162,41 @@ TEST_F(FirstAfternoon, TheGeneratorRefusesWhatItCannotKeep) {
       0);
 }
 
+// A waypoint within the acceptance radius of the point before it is reached at once, and the run
+// says so; the pooled deviation ratio (total flown / total straight) weighs a mission of a few
+// metres by its length, where the mean of the ratios lets it dominate (point 11).
+TEST_F(FirstAfternoon, AMissionOfAFewMetresIsNamedAndDoesNotSwayThePooledRatio) {
+  // "back" starts heading north with its waypoint 15 m south: a turn-around of some 65 m.
+  const std::string s = write("short.json", R"({"field": {"size_m": 500, "cell_m": 5},
+    "uavs": [{"id": "far", "start": [100, 100], "waypoints": [[100, 400]]},
+             {"id": "near", "start": [400, 100], "waypoints": [[400, 105]]},
+             {"id": "back", "start": [300, 300], "heading_deg": 0, "waypoints": [[300, 285]]}]})");
+  const CliResult r = run("simulate " + quoted(s) + " --planner none --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("near's waypoint 1 is 5 m from the point before it, within the 10 m "
+                       "acceptance radius"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("back's"), std::string::npos) << r.err;  // 15 m is a leg, if a short one
+  const auto m = nlohmann::json::parse(r.out);
+  // Total flown (each UAV's distance plus what it was short of its waypoint on reaching it)
+  // over total straight length, from the UAVs' own rows.
+  double flown = 0.0, straight = 0.0;
+  for (const auto& u : m["uavs"]) {
+    flown += u["distance_flown_m"].get<double>() + u["waypoint_passes"].back()["miss_m"].get<double>();
+    straight += u["straight_length_m"].get<double>();
+  }
+  EXPECT_NEAR(m["deviation_ratio_pooled"].get<double>(), flown / straight, 1e-9);
+  // By hand: the 300 m flown straight weighs most; the 15 m turn-around's ratio near 5 (a
+  // 13 m turn radius half circle and back) drags the mean of three above 2.
+  EXPECT_LT(m["deviation_ratio_pooled"].get<double>(), 1.3);
+  EXPECT_GT(m["deviation_ratio_mean"].get<double>(), 2.0);
+  // A generated scenario has no such leg, and no word is said.
+  const std::string g = path("g.json");
+  ASSERT_EQ(run("generate --uavs 8 --seed 4 -o " + quoted(g)).status, 0);
+  const CliResult quiet = run("simulate " + quoted(g) + " --planner none --json");
+  EXPECT_EQ(quiet.err.find("acceptance radius"), std::string::npos) << quiet.err;
+}
+
 }  // namespace
 }  // namespace uavca::e2e
