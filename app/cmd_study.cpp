@@ -29,8 +29,8 @@
 #include "study/study_presets.hpp"
 #include "study/study_runner.hpp"
 #include "study/study_settings.hpp"
-#include "world/short_legs.hpp"
 #include "study_ranks.hpp"
+#include "world/short_legs.hpp"
 
 namespace uavca::app {
 namespace {

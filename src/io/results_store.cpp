@@ -498,8 +498,8 @@ void ResultsStore::merge_from(const ResultsStore& other) {
     exec("BEGIN IMMEDIATE;");
     try {
       const std::string runs = run_column_names(), uavs = uav_column_names();
-      exec(("INSERT INTO runs(" + runs + ") SELECT " + runs + " FROM other.runs; INSERT INTO uavs(" +
-            uavs + ") SELECT " + uavs + " FROM other.uavs;")
+      exec(("INSERT INTO runs(" + runs + ") SELECT " + runs +
+            " FROM other.runs; INSERT INTO uavs(" + uavs + ") SELECT " + uavs + " FROM other.uavs;")
                .c_str());
       exec("COMMIT;");
     } catch (...) {

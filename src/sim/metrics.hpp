@@ -88,8 +88,7 @@ struct RunMetrics {
 // Total flown over total straight length of the UAVs with a deviation ratio, in their order;
 // none without one. Summed as ratio x straight length, so that the results store, which keeps
 // both per UAV, recomputes a run's value bit for bit.
-[[nodiscard]] std::optional<double> pooled_deviation_ratio(
-    const std::vector<UavOutcome>& uavs);
+[[nodiscard]] std::optional<double> pooled_deviation_ratio(const std::vector<UavOutcome>& uavs);
 
 // Nearest-rank percentile (q in [0, 1]) of unsorted samples; 0 for none.
 [[nodiscard]] double percentile(std::vector<double> samples, double q);

@@ -84,8 +84,8 @@ Scenario generate_scenario(const Field& field, const UavSpec& spec, int uav_coun
   if (params.leg_m > longest_fitting_leg_m) {
     throw InputError("legs of " + metres(params.leg_m) + " do not fit in a " +
                      metres(field.size_m) + " field: from its centre no leg longer than " +
-                     metres(std::floor(longest_fitting_leg_m)) + " stays " +
-                     metres(margin) + " inside the edge; lower leg_m or enlarge the field");
+                     metres(std::floor(longest_fitting_leg_m)) + " stays " + metres(margin) +
+                     " inside the edge; lower leg_m or enlarge the field");
   }
 
   // Starts bucketed by the separation distance, so that the separation check looks at the

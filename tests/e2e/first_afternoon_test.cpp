@@ -156,10 +156,9 @@ TEST_F(FirstAfternoon, TheGeneratorRefusesWhatItCannotKeep) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(path("st") + "/results.sqlite"));
   // With the separation lowered, as the message says, the same draw is written.
-  EXPECT_EQ(
-      run("generate --uavs 300 --field 500 --set min_start_separation_m=10 -o " + quoted(out))
-          .status,
-      0);
+  EXPECT_EQ(run("generate --uavs 300 --field 500 --set min_start_separation_m=10 -o " + quoted(out))
+                .status,
+            0);
 }
 
 // A waypoint within the acceptance radius of the point before it is reached at once, and the run
@@ -183,7 +182,8 @@ TEST_F(FirstAfternoon, AMissionOfAFewMetresIsNamedAndDoesNotSwayThePooledRatio) 
   // over total straight length, from the UAVs' own rows.
   double flown = 0.0, straight = 0.0;
   for (const auto& u : m["uavs"]) {
-    flown += u["distance_flown_m"].get<double>() + u["waypoint_passes"].back()["miss_m"].get<double>();
+    flown +=
+        u["distance_flown_m"].get<double>() + u["waypoint_passes"].back()["miss_m"].get<double>();
     straight += u["straight_length_m"].get<double>();
   }
   EXPECT_NEAR(m["deviation_ratio_pooled"].get<double>(), flown / straight, 1e-9);

@@ -27,9 +27,11 @@ TEST(ShortLegs, AWaypointOnItsStartOrNextToTheLastIsFound) {
   EXPECT_DOUBLE_EQ(legs[1].length_m, 5.0);
   EXPECT_TRUE(short_legs(s, 4.9).size() == 1);  // 5 m is outside a 4.9 m radius
   const std::string said = describe_short_legs(legs, 10.0);
-  EXPECT_EQ(said.rfind("home's waypoint 1 is 0 m from the point before it, within the 10 m acceptance "
-                       "radius", 0),
-            0u)
+  EXPECT_EQ(
+      said.rfind("home's waypoint 1 is 0 m from the point before it, within the 10 m acceptance "
+                 "radius",
+                 0),
+      0u)
       << said;
   EXPECT_NE(describe_short_legs(legs, 10.0).find("; 1 more such waypoint"), std::string::npos);
   EXPECT_EQ(describe_short_legs({}, 10.0), "");
