@@ -281,13 +281,16 @@ int run_study_command(StudyOptions& o) {
   }
 
   store->export_csv(o.out);
+  // The trace of Fig. 4.10 and the replays of the worst runs are flown again for the report;
+  // without one, they are not (the same command without --no-report, having nothing left to
+  // run, flies them and writes the report).
   const auto fly = [&](const RunKey& key) { return fly_again(key, spec, preset, factories); };
   std::string trajectory;
-  if (const auto key = trajectory_run(*store, spec)) {
+  if (const auto key = o.report ? trajectory_run(*store, spec) : std::nullopt) {
     trajectory = write_trajectory_trace(o.out, fly(*key), preset);
   }
   write_study_json(o.out, spec, settings, planners_about(spec.planners), trajectory);
-  write_replays(o.out, replay_runs(*store, spec), fly, preset);
+  if (o.report) write_replays(o.out, replay_runs(*store, spec), fly, preset);
   std::fprintf(stderr, "study: %zu runs stored in %s/results.sqlite (runs.csv, uavs.csv)\n",
                store->run_count(), o.out.c_str());
   return o.report ? run_report(o.out) : 0;
@@ -378,7 +381,9 @@ void add_study(CLI::App& app, Action& action) {
   cmd->add_option("--out", o->out, "results folder")->capture_default_str();
   cmd->add_option("--shard", o->shard,
                   "run only shard K of N (K/N) of the grid, for batch systems");
-  cmd->add_flag("!--no-report", o->report, "skip the figures and report.md");
+  cmd->add_flag("!--no-report", o->report,
+                "skip the figures, report.md and the runs flown again for them (the replays of "
+                "the worst runs, the trace of Fig. 4.10)");
   cmd->add_flag("--check", o->check,
                 "fly every run with its trace (kept in memory) and re-check it with the "
                 "independent checker (as `uavca check`); a disagreement stops the study with "

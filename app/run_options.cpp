@@ -148,8 +148,11 @@ GeoOrigin parse_origin(const std::string& text) {
   const auto comma = text.find(',');
   double lat = 0.0, lon = 0.0;
   const auto number = [](std::string_view s, double& v) {
+    // Spaces around a number are a typist's ("32.6, -85.49"), not an error.
+    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
+    while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return ec == std::errc() && end == s.data() + s.size();
+    return !s.empty() && ec == std::errc() && end == s.data() + s.size();
   };
   if (comma == std::string::npos || !number(std::string_view(text).substr(0, comma), lat) ||
       !number(std::string_view(text).substr(comma + 1), lon) || std::abs(lat) > 90.0 ||

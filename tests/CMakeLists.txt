@@ -84,8 +84,10 @@ uavca_test(uavca_io_test
 uavca_test(uavca_e2e_test
   SOURCES e2e/cli_test.cpp e2e/encounters_test.cpp e2e/bad_input_test.cpp e2e/study_test.cpp
           e2e/replay_test.cpp e2e/link_test.cpp e2e/first_afternoon_test.cpp
+          e2e/help_readme_test.cpp
   DEPS nlohmann_json::nlohmann_json ZLIB::ZLIB SQLite::SQLite3)
-target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_BINARY="$<TARGET_FILE:uavca>")
+target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_BINARY="$<TARGET_FILE:uavca>"
+                                                  UAVCA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(uavca_e2e_test uavca)
 if(UAVCA_WITH_MPI)
   target_compile_definitions(uavca_e2e_test PRIVATE UAVCA_MPIEXEC="${MPIEXEC_EXECUTABLE}")

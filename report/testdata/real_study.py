@@ -38,7 +38,7 @@ def main(argv):
     try:
         d = os.path.join(tmp, "s")
         r = subprocess.run([uavca, "study", "--planners", "none,astar-conservative", "--uavs", "2,4",
-                            "--fields", "500", "--scenarios", "2", "--jobs", "2", "--no-report", "--out", d],
+                            "--fields", "500", "--scenarios", "2", "--jobs", "2", "--out", d],
                            capture_output=True, text=True)
         if r.returncode != 0:
             fail(f"uavca study: exit {r.returncode}: {r.stderr}")

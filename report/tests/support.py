@@ -41,6 +41,7 @@ def run_row(run_id, planner, scenario, field=500, uavs=2, **metrics):
     row = dict(run_id=run_id, field_m=field, uavs=uavs, scenario=scenario, scenario_seed=scenario,
                planner=planner, crash_rule="distance", crashes=0, crashed_uavs=0, conflicts=0,
                survival_rate=1.0, deviation_ratio_mean=1.0, deviation_ratio_max=1.0,
+               deviation_ratio_pooled=1.0,
                missions_completed=uavs, duration_s=100.0, planner_calls=0, plan_time_ms_p50=0.0,
                plan_time_ms_p99=0.0, plan_time_ms_max=0.0, fallbacks=0, boundary_clamps=0)
     row.update(metrics)

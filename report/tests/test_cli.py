@@ -35,12 +35,32 @@ class CommandLine(FolderTest):
         with open(os.path.join(self.tmp, "report.md"), encoding="utf-8") as f:
             text = f.read()
         self.assertIn("## Configuration", text)
-        self.assertIn("Fig. 4.10 (trajectories of one run) is not drawn: no trace JSON in `traces/`.", text)
+        self.assertIn("Fig. 4.10 (trajectories of one run) is not drawn: no trace JSON in `traces/` "
+                      "(`uavca study --no-report` flies none; the same study command without "
+                      "`--no-report` does).", text)
         self.assertTrue(os.path.isfile(os.path.join(self.tmp, "index.html")))
         self.assertTrue(os.path.isfile(os.path.join(self.tmp, "figures", "survival_rate.svg")))
         r = report(self.tmp)
         self.assertEqual(r.returncode, 0)
         self.assertIn("make_report: 7 figures (PNG and SVG)", r.stderr)
+
+    def test_the_index_gives_the_headline_and_the_figures_before_the_replays(self):
+        # issue 20, point 13: the numbers first, the long link table last
+        write_study(self.tmp, [run_row("r1", "none", 0, uavs=4, crashed_uavs=2, survival_rate=0.5,
+                                       conflicts=6),
+                               run_row("r2", "none", 1, uavs=4, deviation_ratio_pooled=1.5),
+                               run_row("r3", "none", 0, uavs=2)],
+                    uav_rows("r1", 4, crashed=(0, 1)) + uav_rows("r2", 4) + uav_rows("r3"),
+                    {"planners": ["none"], "uavs": [2, 4], "scenarios": 2})
+        self.assertEqual(report(self.tmp, "--quiet").returncode, 0)
+        with open(os.path.join(self.tmp, "index.html"), encoding="utf-8") as f:
+            page = f.read()
+        headline, figures, replays = (page.find(x) for x in ('id="headline"', "<h2>Figures", "<h2>Replays"))
+        self.assertTrue(0 <= headline < figures < replays, (headline, figures, replays))
+        # the 4-UAV configuration, by hand: survival (0.5 + 1) / 2, conflicts (6 + 0) / 2, crashed
+        # UAVs (2 + 0) / 2, pooled deviation ratio (1 + 1.5) / 2, over 2 runs
+        self.assertIn("<tr><td>500 m</td><td>4</td><td>none</td><td>2</td><td>0.750</td><td>3.0</td>"
+                      "<td>1.00</td><td>1.250</td></tr>", page)
 
     def test_a_trace_from_before_the_closest_approach(self):
         write_study(self.tmp, [run_row("r1", "none", 0)], uav_rows("r1"),

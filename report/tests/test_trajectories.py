@@ -53,5 +53,6 @@ class ChooseTrace(FolderTest):
         path, note = choose_trace(StudyStub(self.tmp, {"trajectory_trace": "gone.json"}))
         self.assertEqual(os.path.basename(path), "a.json")
         self.assertIn("`gone.json`, which does not exist; using the first trace found instead.", note)
-        self.assertEqual(choose_trace(StudyStub(os.path.join(self.tmp, "none"), {})),
-                         (None, "no trace JSON in `traces/`"))
+        path, note = choose_trace(StudyStub(os.path.join(self.tmp, "none"), {}))
+        self.assertIsNone(path)
+        self.assertTrue(note.startswith("no trace JSON in `traces/` (`uavca study --no-report`"), note)

@@ -72,7 +72,7 @@ def main(argv=None):
     claims_path = find_claims(a.claims, d)
     text, results, outcome = build_report(study, figures, trace_info, claims_path, tables, comparison, cooperation)
     atomic_write_text(os.path.join(d, "report.md"), text)
-    build_index(d, figures_all, results)
+    build_index(d, figures_all, results, study)
     nm = sum(1 for _, v in results if v.status == "MATCHES")
     nd = sum(1 for _, v in results if v.status == "DIFFERS")
     log(f"make_report: {len(figures_all)} figures (PNG and SVG) in {figdir}, report in "

@@ -81,9 +81,34 @@ def build_report(study, figures, trace_info, claims_path, tables, comparison=Non
     return "\n".join(L), results, outcome
 
 
-def build_index(d, figures, results):
-    """DIR/index.html: the figures, and links to replays of each configuration's worst runs
-    (DIR/replays.json, written by `uavca study`). Plain HTML, relative links, no script."""
+def headline_rows(study):
+    """index.html's headline: each field's densest configuration, one row a planner, the means
+    of its runs (survival, conflicts, crashed UAVs, pooled deviation ratio), and how many runs
+    they rest on."""
+    import numpy as np
+    rows = []
+    for field in study.fields:
+        counts = [n for n in study.counts if any(len(study.runs(field, n, p)) for p in study.planners)]
+        if not counts:
+            continue
+        n = max(counts)
+        for p in study.planners:
+            runs = len(study.runs(field, n, p))
+            if not runs:
+                continue
+            cells = []
+            for metric, dec in (("survival_rate", 3), ("conflicts", 1), ("crashed_uavs", 2),
+                                ("deviation_ratio_pooled", 3)):
+                v = study.values(metric, field, n, p)
+                cells.append(f"{float(np.mean(v)):.{dec}f}" if len(v) else "n/a")
+            rows.append([f"{ffield(field)} m", str(n), p, str(runs)] + cells)
+    return rows
+
+
+def build_index(d, figures, results, study=None):
+    """DIR/index.html: the headline numbers and the figures first, then links to replays of each
+    configuration's worst runs (DIR/replays.json, written by `uavca study`). Plain HTML, relative
+    links, no script."""
     import html as H
     replays = []
     path = os.path.join(d, "replays.json")
@@ -106,6 +131,21 @@ def build_index(d, figures, results):
            f'<p><a href="report.md">report.md</a>: the tables and the thesis\'s statements '
            f"({nm} match, {nd} differ). Data: <a href=\"runs.csv\">runs.csv</a>, "
            f'<a href="uavs.csv">uavs.csv</a>.</p>']
+    if study is not None:
+        rows = headline_rows(study)
+        if rows:
+            out.append("<h2>Headline</h2>")
+            out.append("<p>Each field's densest configuration: the mean over its runs.</p>")
+            out.append('<table id="headline"><tr><th>field</th><th>UAVs</th><th>planner</th>'
+                       "<th>runs</th><th>survival</th><th>conflicts</th><th>crashed UAVs</th>"
+                       "<th>deviation ratio (pooled)</th></tr>")
+            for r in rows:
+                out.append("<tr>" + "".join(f"<td>{H.escape(c)}</td>" for c in r) + "</tr>")
+            out.append("</table>")
+    out.append("<h2>Figures</h2>")
+    for title, name, caption in figures:
+        out.append(f'<figure><img src="figures/{H.escape(name)}.png" alt="{H.escape(title)}">'
+                   f"<figcaption>{H.escape(title)}: {H.escape(caption)}</figcaption></figure>")
     out.append("<h2>Replays of the worst runs</h2>")
     if replays:
         out.append('<table id="replays"><tr><th>field</th><th>UAVs</th><th>planner</th>'
@@ -119,11 +159,9 @@ def build_index(d, figures, results):
                            H.escape(str(r.get("run_id", "")))))
         out.append("</table>")
     else:
-        out.append("<p>No replays: this folder has no replays.json (a merged store has none; "
-                   "<code>uavca simulate ... --html</code> writes one for any run).</p>")
-    out.append("<h2>Figures</h2>")
-    for title, name, caption in figures:
-        out.append(f'<figure><img src="figures/{H.escape(name)}.png" alt="{H.escape(title)}">'
-                   f"<figcaption>{H.escape(title)}: {H.escape(caption)}</figcaption></figure>")
+        out.append("<p>No replays: this folder has no replays.json (a merged store has none, nor "
+                   "has a study run with <code>--no-report</code>, until the same study command is "
+                   "run without it; <code>uavca simulate ... --html</code> writes one for any "
+                   "run).</p>")
     out.append("</body></html>")
     atomic_write_text(os.path.join(d, "index.html"), "\n".join(out) + "\n")

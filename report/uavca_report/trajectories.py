@@ -28,7 +28,8 @@ def choose_trace(study):
         note = f"study.json names the trace `{want}`, which does not exist; "
     if found:
         return found[0], note + ("using the first trace found instead." if note else "")
-    return None, note + f"no trace JSON in `{os.path.relpath(tdir, d)}/`"
+    return None, note + (f"no trace JSON in `{os.path.relpath(tdir, d)}/` (`uavca study --no-report` "
+                         "flies none; the same study command without `--no-report` does)")
 
 
 def load_trace(path):

@@ -37,7 +37,7 @@ class World::Pilots final : public PilotDriver {
   bool apply(const Pilot& pilot, Decision& decision, double elapsed_ms) override {
     const std::size_t uav = world_.flight_of_track_[pilot.track];
     FlyingUav& f = flight(pilot.track);
-    const double now = world_.time_s();
+    const double now = world_.written_time_s(world_.tick_);  // only recorded
     PlanResult& result = decision.plan;
     world_.recorder_.plan(now, uav, f.outcome, result, decision.policy_work, elapsed_ms);
     if (result.status == PlanStatus::kKeepPlan) return false;  // fly on as claimed
@@ -113,7 +113,9 @@ void World::step() {
   sense();
   // Conflicts are counted here, at the decision step, except under a rule that counts them at
   // every tick (the test bed's evaluator).
-  if (!judge_->conflicts_per_tick()) recorder_.conflicts(time_s(), picture_.alerts.conflicts);
+  if (!judge_->conflicts_per_tick()) {
+    recorder_.conflicts(written_time_s(tick_), picture_.alerts.conflicts);
+  }
   decide();
   if (!any_airborne()) {
     finished_ = true;
@@ -123,7 +125,7 @@ void World::step() {
     act();
     judge_tick();
     ++tick_;
-    record_samples(time_s());
+    record_samples(written_time_s(tick_));
     if (!any_airborne()) break;
   }
 }
@@ -138,7 +140,7 @@ void World::judge_step() {
     visits.push_back(
         {i, scenario_.field.cell_of(f.pose().position), f.cell_at_last_step, f.pose().position});
   }
-  crash(time_s(), judge_->at_step(visits));
+  crash(written_time_s(tick_), judge_->at_step(visits));
 }
 
 // Velocity from the last movement (SPEC 3); at time 0 there is none, so the heading.
@@ -199,7 +201,7 @@ void World::act() {
 // The tick's crashes and conflicts, the waypoints reached (before or after them, as the rule
 // orders it), and the missions finished.
 void World::judge_tick() {
-  const double end = time_s() + preset_.sim.tick_s;
+  const double end = written_time_s(tick_ + 1);
   if (judge_->waypoints_first()) reach_waypoints(end);
   TickMotion motion;
   for (std::size_t i = 0; i < flights_.size(); ++i) {
@@ -290,7 +292,7 @@ RunOutput World::finish() {
   outcomes.reserve(flights_.size());
   for (FlyingUav& f : flights_) outcomes.push_back(std::move(f.outcome));
   auto [metrics, trace] =
-      recorder_.finish(std::move(outcomes), time_s(), judge_->least_separation_m());
+      recorder_.finish(std::move(outcomes), written_time_s(tick_), judge_->least_separation_m());
   finished_ = true;
   return {std::move(metrics), std::move(trace)};
 }

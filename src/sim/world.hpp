@@ -11,6 +11,7 @@
 // simulate() is a loop over step(); anything else that wants the world one step at a time
 // (the Python environment) drives the same object. The World knows planners only through their
 // two fronts (plan/planner.hpp, plan/velocity_policy.hpp), and asks them through the controller.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -81,8 +82,14 @@ class World {
   [[nodiscard]] bool over() const;
   // One decision step and its ticks (or fewer, when the run ends inside it).
   void step();
-  // Simulated time now.
+  // Simulated time now, as the decisions see it.
   [[nodiscard]] double time_s() const { return double(tick_) * sim().tick_s; }
+  // The time of a tick as it is written out (metrics, traces): the product rounded to the
+  // nanosecond, so that 127 ticks of 0.1 s are 12.7 s, not 12.700000000000001. Decisions keep
+  // the product, so that no run flies differently for it.
+  [[nodiscard]] double written_time_s(std::int64_t tick) const {
+    return std::round(double(tick) * sim().tick_s * 1e9) / 1e9;
+  }
 
   [[nodiscard]] std::span<const FlyingUav> flights() const { return flights_; }
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }

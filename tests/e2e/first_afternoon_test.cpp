@@ -1,6 +1,7 @@
 // What a new user meets on a first afternoon (issue 20): no silent override, no broken promise.
 // Each case is a command a user would type, checked through the real binary.
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -196,6 +197,150 @@ TEST_F(FirstAfternoon, AMissionOfAFewMetresIsNamedAndDoesNotSwayThePooledRatio) 
   ASSERT_EQ(run("generate --uavs 8 --seed 4 -o " + quoted(g)).status, 0);
   const CliResult quiet = run("simulate " + quoted(g) + " --planner none --json");
   EXPECT_EQ(quiet.err.find("acceptance radius"), std::string::npos) << quiet.err;
+}
+
+// Times written out are whole ticks (12.7 s, not the 12.700000000000001 of 127 x 0.1 s), and a
+// turn rate is the one given (22, not 21.999999999999996 back from radians) (point 13).
+TEST_F(FirstAfternoon, TimesAreWholeTicksAndDegreesAreAsGiven) {
+  const std::string s = path("s.json"), t = path("t.json");
+  ASSERT_EQ(run("generate --uavs 16 --field 500 --seed 3 -o " + quoted(s)).status, 0);
+  ASSERT_EQ(
+      run("simulate " + quoted(s) + " --planner astar-conservative --trace " + quoted(t)).status,
+      0);
+  const auto trace = nlohmann::json::parse(read_all(t));
+  // A time of whole 0.1 s ticks is exactly the double nearest its decimal.
+  int checked = 0;
+  const auto expect_whole_tick = [&](const nlohmann::json& v, const std::string& what) {
+    if (v.is_null()) return;
+    const double x = v.get<double>();
+    EXPECT_EQ(x, std::round(x * 10.0) / 10.0) << what << " " << v.dump();
+    ++checked;
+  };
+  const auto& m = trace["metrics"];
+  expect_whole_tick(m["duration_s"], "duration_s");
+  for (const auto& u : m["uavs"]) {
+    expect_whole_tick(u["completion_time_s"], "completion_time_s");
+    expect_whole_tick(u["crash_time_s"], "crash_time_s");
+    for (const auto& p : u["waypoint_passes"]) expect_whole_tick(p["time_s"], "waypoint time_s");
+  }
+  for (const auto& c : m["crash_events"]) expect_whole_tick(c["time_s"], "crash time_s");
+  for (const auto& u : trace["uavs"]) {
+    for (const auto& x : u["samples"]["t"]) expect_whole_tick(x, "sample t");
+    EXPECT_EQ(u["max_turn_rate_dps"].get<double>(), 22.0) << u["max_turn_rate_dps"].dump();
+  }
+  EXPECT_GT(checked, 1000);
+  // A mean of such times is kept to the nanosecond.
+  const double mean = m["time_to_complete_s_mean"].get<double>();
+  EXPECT_EQ(mean, std::round(mean * 1e9) / 1e9);
+}
+
+// --no-report flies nothing again: no replays, no trace; the same command without it, with
+// nothing left to run, flies them and writes the report (point 12).
+TEST_F(FirstAfternoon, NoReportFliesNothingAgain) {
+  const std::string dir = path("st");
+  const std::string grid =
+      "study --scenarios 2 --uavs 2,4 --fields 500 --planners none --out " + quoted(dir);
+  const CliResult quiet = run(grid + " --no-report");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_TRUE(fs::exists(dir + "/runs.csv"));
+  for (const char* made_for_the_report : {"replays", "replays.json", "traces", "report.md"}) {
+    EXPECT_FALSE(fs::exists(dir + "/" + made_for_the_report)) << made_for_the_report;
+  }
+  const CliResult full = run(grid);
+  ASSERT_EQ(full.status, 0) << full.err;
+  EXPECT_NE(full.err.find("4 already in"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find("0 to do"), std::string::npos) << full.err;
+  for (const char* made_for_the_report : {"replays.json", "traces", "report.md", "index.html"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + made_for_the_report)) << made_for_the_report;
+  }
+}
+
+// An output that cannot be made is refused before any work, naming it and the reason, not a
+// temporary file (point 5). /proc takes no new files, even from root, whom permission bits let
+// write anywhere.
+TEST_F(FirstAfternoon, AnOutputThatCannotBeMadeIsRefusedFirstNamingTheReason) {
+  const std::string s = path("s.json"), t = path("t.json");
+  ASSERT_EQ(run("generate --uavs 4 --seed 3 -o " + quoted(s)).status, 0);
+  ASSERT_EQ(run("simulate " + quoted(s) + " --planner none --trace " + quoted(t)).status, 0);
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"simulate " + quoted(s) + " --planner none --html /proc/x.html", "/proc/x.html"},
+      {"simulate " + quoted(s) + " --planner none --trace /proc/x.json", "/proc/x.json"},
+      {"plot-run " + quoted(t) + " -o /proc/p.png", "/proc/p.png"},
+      {"replay " + quoted(t) + " -o /proc/r.html", "/proc/r.html"},
+      {"generate --uavs 4 -o /proc/g.json", "/proc/g.json"},
+  };
+  for (const auto& [args, target] : cases) {
+    const CliResult r = run(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find("cannot write '" + target + "': folder '/proc': "), std::string::npos)
+        << args << "\n"
+        << r.err;
+    EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "") << args;  // refused before the run: no metrics printed
+  }
+}
+
+// Export and import as a first afternoon uses them (point 9): a folder of an earlier, larger
+// export is not silently mixed in; UAVs come back in natural order; an error names the file at
+// fault; an origin may have a space; kml says what it wrote, and what it needs.
+TEST_F(FirstAfternoon, ExportAndImportKeepToTheMissionsOfOneScenario) {
+  const std::string big = path("big.json"), small = path("small.json"), wpl = path("wpl");
+  ASSERT_EQ(run("generate --uavs 16 --seed 3 -o " + quoted(big)).status, 0);
+  ASSERT_EQ(run("generate --uavs 4 --seed 5 -o " + quoted(small)).status, 0);
+  const std::string origin = " --origin '32.6, -85.49' -o ";
+  ASSERT_EQ(run("export " + quoted(big) + origin + quoted(wpl)).status, 0);
+  const auto mission_files = [&] {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(wpl)) n += e.path().extension() == ".waypoints";
+    return n;
+  };
+  ASSERT_EQ(mission_files(), 16);
+  const std::string u0 = read_all(wpl + "/u0.waypoints");
+  const CliResult refused = run("export " + quoted(small) + origin + quoted(wpl));
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("already holds 12 .waypoints files this export does not write"),
+            std::string::npos)
+      << refused.err;
+  EXPECT_EQ(read_all(wpl + "/u0.waypoints"), u0);  // nothing written
+  const CliResult replaced = run("export " + quoted(small) + origin + quoted(wpl) + " --replace");
+  ASSERT_EQ(replaced.status, 0) << replaced.err;
+  EXPECT_NE(replaced.err.find("removed 12 earlier mission files"), std::string::npos);
+  EXPECT_EQ(mission_files(), 4);
+
+  // Back from the 16 files in the shell's order (u0, u1, u10, ..., u2): in natural order.
+  const std::string again = path("again"), back = path("back.json");
+  ASSERT_EQ(run("export " + quoted(big) + origin + quoted(again)).status, 0);
+  std::string files;
+  for (const char* n : {"u0", "u1", "u10", "u11", "u12", "u13", "u14", "u15", "u2", "u3", "u4",
+                        "u5", "u6", "u7", "u8", "u9"}) {
+    files += " " + quoted(again + "/" + n + ".waypoints");
+  }
+  const CliResult imported = run("import" + files + origin + quoted(back));
+  ASSERT_EQ(imported.status, 0) << imported.err;
+  const auto uavs = nlohmann::json::parse(read_all(back))["uavs"];
+  ASSERT_EQ(uavs.size(), 16u);
+  for (std::size_t k = 0; k < uavs.size(); ++k) EXPECT_EQ(uavs[k]["id"], "u" + std::to_string(k));
+  // A 500 m mission into a 100 m field: the message names the .waypoints file at fault.
+  const CliResult outside =
+      run("import" + files + " --field 100" + origin + quoted(path("x.json")));
+  EXPECT_EQ(outside.status, 2);
+  EXPECT_EQ(outside.err.find("uavca: " + again + "/u"), 0u) << outside.err;
+  EXPECT_FALSE(fs::exists(path("x.json")));
+
+  // kml: a scenario is not a trace, and says how to make one; a trace's KML is confirmed.
+  const CliResult kml_of_scenario =
+      run("export " + quoted(small) + " --format kml" + origin + quoted(path("s.kml")));
+  EXPECT_EQ(kml_of_scenario.status, 2);
+  EXPECT_NE(kml_of_scenario.err.find("FILE must be a trace"), std::string::npos);
+  EXPECT_NE(kml_of_scenario.err.find("--trace"), std::string::npos);
+  const std::string t = path("t.json");
+  ASSERT_EQ(run("simulate " + quoted(small) + " --planner none --trace " + quoted(t)).status, 0);
+  const CliResult kml =
+      run("export " + quoted(t) + " --format kml" + origin + quoted(path("t.kml")));
+  ASSERT_EQ(kml.status, 0) << kml.err;
+  EXPECT_NE(kml.err.find("export: 4 flown tracks and 0 crashes as KML in"), std::string::npos)
+      << kml.err;
 }
 
 }  // namespace
