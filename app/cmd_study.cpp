@@ -29,6 +29,7 @@
 #include "study/study_presets.hpp"
 #include "study/study_runner.hpp"
 #include "study/study_settings.hpp"
+#include "study/time_left.hpp"
 #include "study_ranks.hpp"
 #include "world/short_legs.hpp"
 
@@ -142,13 +143,14 @@ std::string clock_text(double s) {
 // A progress line rewritten in place on a terminal; plain lines every 10 s elsewhere.
 class ProgressPrinter {
  public:
-  explicit ProgressPrinter(std::size_t skipped) : tty_(::isatty(2) != 0), skipped_(skipped) {}
+  ProgressPrinter(std::size_t skipped, const TimeLeft& time_left)
+      : tty_(::isatty(2) != 0), skipped_(skipped), time_left_(time_left) {}
   void operator()(const StudyProgress& p) {
     const bool last = p.done == p.total;
     if (!tty_ && !last && p.elapsed_s < next_line_s_) return;
     next_line_s_ = p.elapsed_s + 10.0;
     const double rate = p.elapsed_s > 0 ? double(p.done) / p.elapsed_s : 0.0;
-    const double left = rate > 0 ? double(p.total - p.done) / rate : 0.0;
+    const double left = time_left_.seconds_left(p.elapsed_s).value_or(0.0);
     std::fprintf(stderr, "%sstudy: %zu/%zu runs (%zu already stored), %.1f runs/s, %s left%s",
                  tty_ ? "\r" : "", p.done, p.total, skipped_, rate, clock_text(left).c_str(),
                  tty_ && !last ? "   " : "\n");
@@ -158,6 +160,7 @@ class ProgressPrinter {
  private:
   bool tty_;
   std::size_t skipped_;
+  const TimeLeft& time_left_;
   double next_line_s_ = 0.0;
 };
 
@@ -248,11 +251,15 @@ int run_study_command(StudyOptions& o) {
       plan.runs.size(), plan.runs.size() - plan.pending.size(), o.out.c_str(), plan.pending.size(),
       o.jobs, ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
   try {
-    ProgressPrinter progress(plan.runs.size() - plan.pending.size());
+    std::vector<RunKey> pending;
+    for (const std::uint32_t i : plan.pending) pending.push_back(plan.runs[i]);
+    TimeLeft time_left(std::move(pending));
+    ProgressPrinter progress(plan.runs.size() - plan.pending.size(), time_left);
     say_what_is_kept_on_interrupt(o.out, plan.runs.size() - plan.pending.size(), plan.runs.size());
     std::size_t stored = 0;
     const auto started = std::chrono::steady_clock::now();
     const auto keep = [&](std::vector<RunRecord>&& batch) {
+      for (const RunRecord& r : batch) time_left.finished(r.key, r.cost_s);
       store->add(batch);
       stored += batch.size();
       g_runs_stored += batch.size();

@@ -42,7 +42,7 @@ uavca_module(link SOURCES link/frame.cpp link/messages.cpp link/udp.cpp link/mis
              DEPS uavca::sim PkgConfig::GEOGRAPHICLIB)
 uavca_module(check SOURCES check/trace_check.cpp DEPS uavca::core nlohmann_json::nlohmann_json)
 uavca_module(study SOURCES study/study_spec.cpp study/study_presets.cpp study/study_settings.cpp study/study_plan.cpp
-             study/study_runner.cpp study/flown_again.cpp DEPS uavca::sim Threads::Threads nlohmann_json::nlohmann_json)
+             study/study_runner.cpp study/flown_again.cpp study/time_left.cpp DEPS uavca::sim Threads::Threads nlohmann_json::nlohmann_json)
 # The replay viewer's template is compiled in, so a replay needs nothing beside the binary.
 # Reading it is not a dependency by itself: without this, an edited viewer would not be rebuilt.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/replay.html)

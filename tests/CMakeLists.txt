@@ -74,6 +74,7 @@ target_compile_definitions(uavca_sim_test PRIVATE UAVCA_SOURCE_DIR="${PROJECT_SO
 target_compile_definitions(uavca_sim_test PRIVATE UAVCA_TEST_SLOWDOWN=${uavca_slowdown})
 
 uavca_test(uavca_study_test SOURCES study/study_spec_test.cpp study/study_resume_test.cpp
+          study/time_left_test.cpp
   DEPS uavca::study uavca::planners)
 
 uavca_test(uavca_io_test

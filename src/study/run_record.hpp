@@ -11,6 +11,9 @@ struct RunRecord {
   RunKey key;
   std::uint64_t scenario_seed = 0;  // or a given scenario's digest
   RunMetrics metrics;
+  // What the run cost its worker, wall seconds: for the time-left estimate only, never stored
+  // (0 when unknown: a run of another MPI rank).
+  double cost_s = 0.0;
 };
 
 }  // namespace uavca

@@ -36,6 +36,7 @@ void run_study(std::span<const RunKey> runs, const StudySpec& spec, const Preset
     try {
       for (std::size_t i = next++; i < runs.size(); i = next++) {
         const RunKey& key = runs[i];
+        const auto run_started = Clock::now();
         RunRecord record{key, scenario_seed_of(spec, key), {}};
         const Scenario scenario = scenario_of(spec, preset, key);
         const bool traced = bool(callbacks.inspect_traced_run);
@@ -43,6 +44,7 @@ void run_study(std::span<const RunKey> runs, const StudySpec& spec, const Preset
             simulate(scenario, preset, factory_of(key.planner), {key.planner, traced});
         if (traced) callbacks.inspect_traced_run(key, scenario, flown);
         record.metrics = std::move(flown.metrics);
+        record.cost_s = std::chrono::duration<double>(Clock::now() - run_started).count();
         const std::lock_guard lock(mutex);
         finished.push_back(std::move(record));
       }
