@@ -250,6 +250,9 @@ int run_study_command(StudyOptions& o) {
       stderr, "study: %zu runs in the grid, %zu already in %s, %zu to do on %d workers%s\n",
       plan.runs.size(), plan.runs.size() - plan.pending.size(), o.out.c_str(), plan.pending.size(),
       o.jobs, ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
+  // Written now as well as at the end, so that the report of an interrupted study knows its
+  // seed, preset and grid.
+  write_study_json(o.out, spec, settings, planners_about(spec.planners), "");
   try {
     std::vector<RunKey> pending;
     for (const std::uint32_t i : plan.pending) pending.push_back(plan.runs[i]);

@@ -62,6 +62,25 @@ class CommandLine(FolderTest):
         self.assertIn("<tr><td>500 m</td><td>4</td><td>none</td><td>2</td><td>0.750</td><td>3.0</td>"
                       "<td>1.00</td><td>1.250</td></tr>", page)
 
+    def test_a_verdict_from_fewer_runs_than_the_thesis_says_so(self):
+        # issue 20, point 4: 2 runs per configuration, where the thesis's plots rest on 100
+        runs, uavs = [], []
+        for k, (p, n, s) in enumerate((p, n, s) for p in ("none", "astar-conservative", "astar-aggressive")
+                                      for n in (4, 16) for s in (0, 1)):
+            runs.append(run_row(f"r{k}", p, s, uavs=n))
+            uavs += uav_rows(f"r{k}", n)
+        write_study(self.tmp, runs, uavs, {"planners": ["none", "astar-conservative", "astar-aggressive"],
+                                           "uavs": [4, 16], "scenarios": 2})
+        self.assertEqual(report(self.tmp, "--quiet").returncode, 0)
+        with open(os.path.join(self.tmp, "report.md"), encoding="utf-8") as f:
+            text = f.read()
+        verdicts = [line for line in text.splitlines() if "**MATCHES**" in line or "**DIFFERS**" in line]
+        self.assertTrue(verdicts)
+        for line in verdicts:
+            self.assertIn("from 2 runs per configuration, not the thesis's 100", line)
+        self.assertIn(f"**{len(verdicts)} of the verdicts below rest on fewer runs per configuration than "
+                      "the thesis's 100**", text)
+
     def test_a_trace_from_before_the_closest_approach(self):
         write_study(self.tmp, [run_row("r1", "none", 0)], uav_rows("r1"),
                     {"planners": ["none"], "trajectory_trace": "traces/r1.json"})

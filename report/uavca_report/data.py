@@ -288,12 +288,25 @@ class Study:
             self.warnings.append(f"{mism} run(s): crashed_uavs differs from the number of crashed rows in uavs.csv.")
 
         # scenarios expected from the settings
+        # only for the configurations of study.json's grid: runs of another grid in the same
+        # folder are complete or not by their own grid, which no file records
         exp = self.settings.get("scenarios")
+        grid_planners = set(self.settings.get("planners") or [])
+        grid_counts = {int(n) for n in (self.settings.get("uavs") or []) if isinstance(n, (int, float))}
+        grid_fields = {float(f) for f in (self.settings.get("fields") or []) if isinstance(f, (int, float))}
         if isinstance(exp, int):
-            short = [(k, len(v)) for k, v in self.groups.items() if len(v) < exp]
+            short = [(k, len(v)) for k, v in self.groups.items()
+                     if len(v) < exp and k[0] in grid_fields and k[1] in grid_counts and k[2] in grid_planners]
             if short:
-                self.warnings.append(f"{len(short)} configuration(s) have fewer runs than the study's "
-                                     f"{exp} scenarios (an unfinished study?); their statistics use the runs present.")
+                self.warnings.append(f"{len(short)} configuration(s) of the study's grid have fewer runs than "
+                                     f"its {exp} scenarios: the study is unfinished (the same study command "
+                                     "resumes it); their statistics use the runs present.")
+            others = [k for k in self.groups
+                      if not (k[0] in grid_fields and k[1] in grid_counts and k[2] in grid_planners)]
+            if others and (grid_planners or grid_counts or grid_fields):
+                self.warnings.append(f"{len(others)} configuration(s) are outside the grid of study.json (the "
+                                     "last study command's): the folder holds runs of more than one grid, and "
+                                     "the report tables them all.")
 
     def _read_settings(self, d):
         path = os.path.join(d, "study.json")

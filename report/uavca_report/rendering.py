@@ -19,19 +19,35 @@ def config_section(study):
         expected = len(s["fields"]) * len(s["uavs"]) * len(s["planners"]) * int(s["scenarios"])
     except (KeyError, TypeError, ValueError):
         pass
+    # What the runs hold, which is what the report tables; study.json says what the last study
+    # command asked for, which differs when one folder holds the runs of two grids.
+    sizes = sorted({len(v) for v in study.groups.values()})
+    per_config = (str(sizes[0]) if len(sizes) == 1 else f"{sizes[0]} to {sizes[-1]}") if sizes else "0"
+    grid = (s.get("planners"), s.get("uavs"), s.get("fields"))
+    ran = (study.planners, study.counts, study.fields)
+    same_grid = (grid[0] is None or set(grid[0]) == set(ran[0])) and \
+        (grid[1] is None or {int(n) for n in grid[1]} == set(ran[1])) and \
+        (grid[2] is None or {float(f) for f in grid[2]} == set(ran[2]))
     rows = [
         ("seed", s.get("seed", "n/a")),
         ("preset", s.get("preset", "n/a")),
-        ("planners", ", ".join(f"`{p}`" for p in (s.get("planners") or study.planners))),
-        ("UAV counts", ", ".join(str(n) for n in (s.get("uavs") or study.counts))),
-        ("fields (m)", ", ".join(ffield(f) for f in (s.get("fields") or study.fields))),
-        ("scenarios per configuration", s.get("scenarios", "n/a") if not s.get("courses") else
-         f"the course files of its field and plane count ({len(s['courses'])} courses in all)"),
+        ("planners (in the runs)", ", ".join(f"`{p}`" for p in study.planners)),
+        ("UAV counts (in the runs)", ", ".join(str(n) for n in study.counts)),
+        ("fields (m) (in the runs)", ", ".join(ffield(f) for f in study.fields)),
+        ("scenarios per configuration", (f"{per_config} runs in runs.csv" if not s.get("courses") else
+         f"the course files of its field and plane count ({len(s['courses'])} courses in all)")),
         *([("courses", courses_origin(s))] if s.get("courses") else []),
+        *([] if same_grid else [(
+            "the last `uavca study` command's grid (study.json)",
+            "planners " + ", ".join(f"`{p}`" for p in (grid[0] or [])) + "; UAV counts "
+            + ", ".join(str(n) for n in (grid[1] or [])) + "; fields "
+            + ", ".join(ffield(f) for f in (grid[2] or [])) + "; " + str(s.get("scenarios", "n/a"))
+            + " scenarios. The folder also holds runs of another grid: the tables describe every run "
+            "in it")]),
         ("form of the A* searches", astar_form(study) or "no A* planner"),
         ("overrides (`--set`)", ", ".join(f"`{k}={v}`" for k, v in (s.get("overrides") or {}).items()) or "none"),
         ("crash rule (from the runs)", ", ".join(study.crash_rules) or "n/a"),
-        ("runs in runs.csv", f"{study.n_runs}" + (f" (the grid has {expected})" if expected else "")),
+        ("runs in runs.csv", f"{study.n_runs}" + (f" (the grid has {expected})" if expected and same_grid else "")),
         ("UAV rows in uavs.csv", study.n_uav_rows),
     ]
     for k in sorted(s):

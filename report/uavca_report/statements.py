@@ -25,6 +25,23 @@ def find_claims(arg, d):
     return None
 
 
+THESIS_RUNS = 100   # the thesis's plots rest on 100 runs per configuration (its section 4.1)
+
+
+def runs_behind(study, claim):
+    """The fewest runs of any configuration a statement reads (its field, planners and UAV
+    counts, or all of the study's where it names none); None where the study has none of them."""
+    heuristic = claim.get("heuristic")
+    planners = [HEURISTIC_PLANNER[heuristic]] if heuristic in HEURISTIC_PLANNER else \
+        [p for p in HEURISTIC_PLANNER.values() if p in study.planners]
+    fields = [claim["field_m"]] if claim.get("field_m") is not None else list(study.fields)
+    counts = as_list(claim["uavs"]) if claim.get("uavs") is not None else list(study.counts)
+    sizes = [len(study.runs(f, n, p)) for f in fields for n in counts for p in planners
+             if p in study.planners]
+    sizes = [k for k in sizes if k > 0]
+    return min(sizes) if sizes else None
+
+
 def claims_section(study, claims_path):
     L = ["## Thesis statements", ""]
     if not claims_path:
@@ -50,8 +67,15 @@ def claims_section(study, claims_path):
           "statistic for straight flight.", ""]
     ev = Evaluator(study)
     rows, results = [], []
+    thin = 0
     for c in claims:
         v = ev.evaluate(c)
+        behind = runs_behind(study, c)
+        note = v.note
+        if behind is not None and behind < THESIS_RUNS and v.status in ("MATCHES", "DIFFERS"):
+            thin += 1
+            note = (f"**from {behind} runs per configuration, not the thesis's {THESIS_RUNS}**"
+                    + (f"; {note}" if note else ""))
         conf = []
         if c.get("field_m") is not None:
             conf.append(f"{ffield(c['field_m'])} m")
@@ -62,8 +86,12 @@ def claims_section(study, claims_path):
         fig = c.get("figure") or (f"sec. {c['section']}" if c.get("section") else "")
         status = {"MATCHES": "**MATCHES**", "DIFFERS": "**DIFFERS**"}.get(v.status, v.status)
         rows.append((f"`{c.get('id', '?')}`", fig, ", ".join(conf) or "—", v.thesis, v.ours,
-                     v.baseline or "—", status, v.note))
+                     v.baseline or "—", status, note))
         results.append((c, v))
+    if thin:
+        L += [f"**{thin} of the verdicts below rest on fewer runs per configuration than the "
+              f"thesis's {THESIS_RUNS}** (an unfinished study, or a smaller grid): each says how "
+              "many, and it is weaker evidence by as much.", ""]
     L += [md_table(["id", "fig.", "configuration", "thesis", "this study", "`none`", "verdict", "rule / note"], rows), ""]
     return L, results
 

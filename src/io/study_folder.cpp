@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
 
 #include "core/atomic_file.hpp"
 #include "io/replay_html.hpp"
@@ -63,11 +65,29 @@ void write_study_json(const fs::path& dir, const StudySpec& spec, const std::str
   write_file_atomically(dir / "study.json", doc.dump(2) + "\n");
 }
 
+namespace {
+
+// Removes the files of `extension` in `dir / sub` other than `keep`: what an earlier study in
+// the same folder wrote there, which nothing would list any more (only uavca writes there).
+void remove_others(const fs::path& dir, const char* sub, const char* extension,
+                   const std::set<std::string>& keep) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir / sub, ec)) {
+    const fs::path& f = entry.path();
+    if (f.extension() == extension && !keep.count(std::string(sub) + "/" + f.filename().string())) {
+      fs::remove(f, ec);
+    }
+  }
+}
+
+}  // namespace
+
 std::string write_trajectory_trace(const fs::path& dir, const FlownAgain& flown,
                                    const Preset& preset) {
   fs::create_directories(dir / "traces");
   const std::string name = "traces/" + flown.key.id() + ".json";
   write_file_atomically(dir / name, trace_json_of(flown, preset));
+  remove_others(dir, "traces", ".json", {name});
   return name;
 }
 
@@ -92,6 +112,9 @@ void write_replays(const fs::path& dir, std::span<const NotableRun> runs,
                     {"file", file}});
   }
   write_file_atomically(dir / "replays.json", list.dump(2) + "\n");
+  std::set<std::string> listed;
+  for (const auto& r : list) listed.insert(r["file"].get<std::string>());
+  remove_others(dir, "replays", ".html", listed);
 }
 
 }  // namespace uavca

@@ -2,6 +2,7 @@
 // Each case is a command a user would type, checked through the real binary.
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -341,6 +342,41 @@ TEST_F(FirstAfternoon, ExportAndImportKeepToTheMissionsOfOneScenario) {
   ASSERT_EQ(kml.status, 0) << kml.err;
   EXPECT_NE(kml.err.find("export: 4 flown tracks and 0 crashes as KML in"), std::string::npos)
       << kml.err;
+}
+
+// One folder, the runs of two grids: the report describes the runs it tables, says which grid
+// study.json holds, and does not call the complete first grid unfinished (point 4).
+TEST_F(FirstAfternoon, AReportOfTwoGridsInOneFolderDescribesTheRunsItTables) {
+  const std::string dir = path("two");
+  const std::string common = "study --fields 500 --planners none --out " + quoted(dir);
+  ASSERT_EQ(run(common + " --uavs 2 --scenarios 2").status, 0);
+  // Its 2 runs of 2 UAVs are the first grid's whole; they are no unfinished part of this one.
+  const CliResult second = run(common + " --uavs 4 --scenarios 3");
+  ASSERT_EQ(second.status, 0) << second.err;
+  const std::string report = read_all(dir + "/report.md");
+  EXPECT_NE(report.find("| UAV counts (in the runs) | 2, 4 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| scenarios per configuration | 2 to 3 runs in runs.csv |"),
+            std::string::npos);
+  EXPECT_NE(report.find("the last `uavca study` command's grid (study.json) | planners `none`; UAV "
+                        "counts 4;"),
+            std::string::npos);
+  EXPECT_NE(report.find("outside the grid of study.json"), std::string::npos);
+  EXPECT_EQ(report.find("unfinished"), std::string::npos);
+  // No replay or trace of the first study is left behind unlisted.
+  std::set<std::string> listed, present;
+  for (const auto& r : nlohmann::json::parse(read_all(dir + "/replays.json"))) {
+    listed.insert(r["file"].get<std::string>());
+  }
+  for (const auto& e : fs::directory_iterator(dir + "/replays")) {
+    present.insert("replays/" + e.path().filename().string());
+  }
+  EXPECT_EQ(present, listed);
+  const auto settings = nlohmann::json::parse(read_all(dir + "/study.json"));
+  std::set<std::string> traces;
+  for (const auto& e : fs::directory_iterator(dir + "/traces")) {
+    traces.insert("traces/" + e.path().filename().string());
+  }
+  EXPECT_EQ(traces, std::set<std::string>{settings["trajectory_trace"].get<std::string>()});
 }
 
 }  // namespace

@@ -268,6 +268,12 @@ TEST_F(Study, InterruptedItSaysWhatWasKeptAndExits130) {
                            " of the grid's 180 runs are stored in " + db.string() +
                            "; the same command resumes";
   EXPECT_NE(said.find(kept), std::string::npos) << said << "\nexpected: " << kept;
+  // study.json is written before the runs, so that a report of the interrupted study knows its
+  // seed, preset and grid (point 4: it said "seed n/a, preset n/a").
+  const auto settings = nlohmann::json::parse(read_all(path("int") + "/study.json"));
+  EXPECT_EQ(settings["seed"], "1");
+  EXPECT_EQ(settings["preset"], "thesis");
+  EXPECT_EQ(settings["scenarios"], 60);
   const CliResult resumed =
       run("study --scenarios 60 --uavs 16 --fields 500 --no-report --jobs 2 --out " +
           quoted(path("int")));
