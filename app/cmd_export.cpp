@@ -38,7 +38,7 @@ struct ExportOptions {
   RunOptions run;
 };
 
-// The mission files of `extension` in `dir` that an export of `ids` would not write: left
+// The mission files of `extension` in `dir` that an export of `uavs` would not write: left
 // there, a later `import dir/*.waypoints` would read them as UAVs of this scenario.
 std::vector<fs::path> other_missions(const fs::path& dir, const std::string& extension,
                                      const std::vector<UavMission>& uavs) {
