@@ -10,7 +10,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <thread>
 
 #include "check/trace_check.hpp"
@@ -194,8 +193,7 @@ int run_study_command(StudyOptions& o) {
     }
     spec.courses = read_course_folder(o.courses, preset.world);
     for (const auto& c : spec.courses) {
-      const std::string legs = describe_short_legs(
-          short_legs(c.scenario, preset.sim.acceptance_radius_m), preset.sim.acceptance_radius_m);
+      const std::string legs = describe_short_legs(c.scenario, preset.sim.acceptance_radius_m);
       if (!legs.empty()) std::fprintf(stderr, "study: %s: %s\n", c.name.c_str(), legs.c_str());
     }
     spec.courses_folder = std::filesystem::absolute(o.courses).lexically_normal().string();
@@ -327,31 +325,33 @@ int run_merge(const std::string& out, const std::vector<std::string>& shards, bo
                      "give --add to add the shards' runs to it");
   }
   // Everything that could refuse the merge is checked before anything is written (SPEC 8: exit
-  // status 2 leaves no output): each shard's store, one setting for all, no run twice.
-  std::vector<std::pair<std::string, std::string>> parts;  // (folder, settings), in order
-  if (existing) parts.emplace_back(out, ResultsStore(out).settings());
+  // status 2 leaves no output): each shard's store, one setting for all (the first store's that
+  // has any), no run twice.
+  std::string settings, settings_of;  // the settings, and the folder they were first read from
   std::map<std::string, std::string> owner;  // run id -> the folder holding it
-  const auto claim = [&](const std::string& dir, const std::set<std::string>& ids) {
-    for (const auto& id : ids) {
+  const auto check = [&](const std::string& dir, const ResultsStore& store) {
+    const std::string theirs = store.settings();  // empty: a store with no runs yet
+    if (!theirs.empty() && settings.empty()) {
+      settings = theirs;
+      settings_of = dir;
+    }
+    if (!theirs.empty() && theirs != settings) {
+      throw InputError("'" + dir + "' holds runs made with other settings than '" + settings_of +
+                       "'");
+    }
+    for (const auto& id : store.finished_run_ids()) {
       const auto [at, fresh] = owner.emplace(id, dir);
       if (!fresh) {
         throw InputError("run " + id + " is in both '" + at->second + "' and '" + dir + "'");
       }
     }
   };
-  if (existing) claim(out, ResultsStore(out).finished_run_ids());
+  if (existing) check(out, ResultsStore(out));
   for (const auto& dir : shards) {
     if (!fs::exists(fs::path(dir) / "results.sqlite")) {
       throw InputError("no results store in '" + dir + "'");
     }
-    const ResultsStore shard(dir);
-    if (!parts.empty() && !shard.settings().empty() && !parts.front().second.empty() &&
-        shard.settings() != parts.front().second) {
-      throw InputError("'" + dir + "' holds runs made with other settings than '" +
-                       parts.front().first + "'");
-    }
-    parts.emplace_back(dir, shard.settings());
-    claim(dir, shard.finished_run_ids());
+    check(dir, ResultsStore(dir));
   }
   ResultsStore into(out);
   for (const auto& dir : shards) into.merge_from(ResultsStore(dir));

@@ -89,8 +89,7 @@ Scenario read_run_scenario(const std::string& file, Preset& preset) {
               << " m/s whatever its speed, as the test bed does (--set "
                  "testbed_literal_step=false steps it at its own)\n";
   }
-  if (const std::string legs = describe_short_legs(
-          short_legs(scenario, preset.sim.acceptance_radius_m), preset.sim.acceptance_radius_m);
+  if (const std::string legs = describe_short_legs(scenario, preset.sim.acceptance_radius_m);
       !legs.empty()) {
     std::cerr << "uavca: " << file << ": " << legs << "\n";
   }

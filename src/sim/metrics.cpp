@@ -5,6 +5,8 @@
 
 namespace uavca {
 
+double to_written_time_s(double time_s) { return std::round(time_s * 1e9) / 1e9; }
+
 std::optional<double> pooled_deviation_ratio(const std::vector<UavOutcome>& uavs) {
   double flown = 0.0, straight = 0.0;
   for (const UavOutcome& u : uavs) {

@@ -57,6 +57,10 @@ struct RunMetrics {
   double survival_rate = 1.0;
   std::optional<double> deviation_ratio_mean;
   std::optional<double> deviation_ratio_max;
+  // A time as the metrics and traces write it: to the nanosecond, so that a sum or product of
+  // 0.1 s ticks reads 12.7, not 12.700000000000001.
+  [[nodiscard]] double to_written_time_s(double time_s);
+
   // Total flown over total straight length of the UAVs that completed: a mission of a few
   // metres, whose ratio can be anything, weighs only its length (deviation_ratio_mean, SPEC 5,
   // weighs it as much as a long one).
@@ -84,6 +88,10 @@ struct RunMetrics {
   std::vector<CrashEvent> crash_events;
   std::vector<UavOutcome> uavs;
 };
+
+// A time as the metrics and traces write it: to the nanosecond, so that a sum or product of
+// 0.1 s ticks reads 12.7, not 12.700000000000001.
+[[nodiscard]] double to_written_time_s(double time_s);
 
 // Total flown over total straight length of the UAVs with a deviation ratio, in their order;
 // none without one. Summed as ratio x straight length, so that the results store, which keeps

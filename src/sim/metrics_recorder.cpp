@@ -101,9 +101,7 @@ std::pair<RunMetrics, std::optional<Trace>> MetricsRecorder::finish(std::vector<
   if (ratios > 0) metrics_.deviation_ratio_mean = ratio_sum / ratios;
   metrics_.deviation_ratio_pooled = pooled_deviation_ratio(metrics_.uavs);
   if (metrics_.missions_completed > 0) {
-    // To the nanosecond, as every time written out is (World::written_time_s).
-    metrics_.time_to_complete_s_mean =
-        std::round(time_sum / metrics_.missions_completed * 1e9) / 1e9;
+    metrics_.time_to_complete_s_mean = to_written_time_s(time_sum / metrics_.missions_completed);
   }
   metrics_.survival_rate =
       metrics_.uav_count > 0

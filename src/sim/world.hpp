@@ -11,7 +11,6 @@
 // simulate() is a loop over step(); anything else that wants the world one step at a time
 // (the Python environment) drives the same object. The World knows planners only through their
 // two fronts (plan/planner.hpp, plan/velocity_policy.hpp), and asks them through the controller.
-#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -24,6 +23,7 @@
 #include "sim/autopilot.hpp"
 #include "sim/avoidance_controller.hpp"
 #include "sim/crash_judge.hpp"
+#include "sim/metrics.hpp"
 #include "sim/metrics_recorder.hpp"
 #include "sim/preset.hpp"
 #include "sim/trace.hpp"
@@ -84,11 +84,10 @@ class World {
   void step();
   // Simulated time now, as the decisions see it.
   [[nodiscard]] double time_s() const { return double(tick_) * sim().tick_s; }
-  // The time of a tick as it is written out (metrics, traces): the product rounded to the
-  // nanosecond, so that 127 ticks of 0.1 s are 12.7 s, not 12.700000000000001. Decisions keep
-  // the product, so that no run flies differently for it.
+  // The time of a tick as it is written out (metrics, traces; to_written_time_s). Decisions
+  // keep the product, so that no run flies differently for it.
   [[nodiscard]] double written_time_s(std::int64_t tick) const {
-    return std::round(double(tick) * sim().tick_s * 1e9) / 1e9;
+    return to_written_time_s(double(tick) * sim().tick_s);
   }
 
   [[nodiscard]] std::span<const FlyingUav> flights() const { return flights_; }

@@ -34,4 +34,8 @@ std::string describe_short_legs(const std::vector<ShortLeg>& legs, double accept
   return out;
 }
 
+std::string describe_short_legs(const Scenario& scenario, double acceptance_radius_m) {
+  return describe_short_legs(short_legs(scenario, acceptance_radius_m), acceptance_radius_m);
+}
+
 }  // namespace uavca

@@ -23,5 +23,7 @@ struct ShortLeg {
 // One line for the user, naming the first such leg and how many more there are; empty for none.
 [[nodiscard]] std::string describe_short_legs(const std::vector<ShortLeg>& legs,
                                               double acceptance_radius_m);
+// The same for a scenario's own short legs.
+[[nodiscard]] std::string describe_short_legs(const Scenario& scenario, double acceptance_radius_m);
 
 }  // namespace uavca

@@ -34,7 +34,7 @@ TEST(ShortLegs, AWaypointOnItsStartOrNextToTheLastIsFound) {
       0u)
       << said;
   EXPECT_NE(describe_short_legs(legs, 10.0).find("; 1 more such waypoint"), std::string::npos);
-  EXPECT_EQ(describe_short_legs({}, 10.0), "");
+  EXPECT_EQ(describe_short_legs(std::vector<ShortLeg>{}, 10.0), "");
 }
 
 }  // namespace
