@@ -5,43 +5,51 @@
 
 namespace uavca {
 
+TimeLeft::Config TimeLeft::config_of(const RunKey& key) {
+  return {key.planner, key.field_m, key.uavs};
+}
+
 TimeLeft::TimeLeft(std::vector<RunKey> pending) {
-  for (auto& k : pending) {
-    const std::string id = k.id();
-    left_.emplace(id, std::move(k));
-  }
+  for (const auto& k : pending) ++left_[config_of(k)];
 }
 
 void TimeLeft::finished(const RunKey& key, double cost_s) {
-  left_.erase(key.id());
+  if (const auto it = left_.find(config_of(key)); it != left_.end() && --it->second == 0) {
+    left_.erase(it);
+  }
   ++done_;
   if (!(cost_s > 0.0)) {
     unknown_cost_ = true;
     return;
   }
-  Cost& c = costs_[{key.planner, key.field_m, key.uavs}];
+  Cost& c = costs_[config_of(key)];
   c.sum_s += cost_s;
   ++c.runs;
   done_cost_s_ += cost_s;
 }
 
 double TimeLeft::expected_cost_s(const RunKey& key) const {
+  return expected_cost_s(config_of(key));
+}
+
+double TimeLeft::expected_cost_s(const Config& config) const {
   // The same configuration's mean; else the same planner's nearest UAV count, scaled by the
   // square of the count (detection and most planners weigh every pair), preferring the same
   // field; else every run's cost per UAV squared.
-  if (const auto it = costs_.find({key.planner, key.field_m, key.uavs}); it != costs_.end()) {
+  if (const auto it = costs_.find(config); it != costs_.end()) {
     return it->second.sum_s / it->second.runs;
   }
+  const auto& [key_planner, key_field, key_uavs] = config;
   const auto scaled = [&](bool same_field) -> std::optional<double> {
     std::optional<double> best;
     double best_gap = std::numeric_limits<double>::infinity();
-    for (const auto& [config, cost] : costs_) {
-      const auto& [planner, field, uavs] = config;
-      if (planner != key.planner || (same_field && field != key.field_m)) continue;
-      const double gap = std::abs(std::log(double(uavs) / double(key.uavs)));
+    for (const auto& [known, cost] : costs_) {
+      const auto& [planner, field, uavs] = known;
+      if (planner != key_planner || (same_field && field != key_field)) continue;
+      const double gap = std::abs(std::log(double(uavs) / double(key_uavs)));
       if (gap < best_gap) {
         best_gap = gap;
-        const double ratio = double(key.uavs) / double(uavs);
+        const double ratio = double(key_uavs) / double(uavs);
         best = cost.sum_s / cost.runs * ratio * ratio;
       }
     }
@@ -49,15 +57,13 @@ double TimeLeft::expected_cost_s(const RunKey& key) const {
   };
   if (const auto c = scaled(true)) return *c;
   if (const auto c = scaled(false)) return *c;
+  if (costs_.empty()) return 0.0;
   double per_pair = 0.0;
-  int runs = 0;
-  for (const auto& [config, cost] : costs_) {
-    const double n = double(std::get<2>(config));
+  for (const auto& [known, cost] : costs_) {
+    const double n = double(std::get<2>(known));
     per_pair += cost.sum_s / (n * n);
-    runs += cost.runs;
   }
-  if (runs == 0) return 0.0;
-  return per_pair / double(costs_.size()) * double(key.uavs) * double(key.uavs);
+  return per_pair / double(costs_.size()) * double(key_uavs) * double(key_uavs);
 }
 
 std::optional<double> TimeLeft::seconds_left(double elapsed_s) const {
@@ -65,10 +71,12 @@ std::optional<double> TimeLeft::seconds_left(double elapsed_s) const {
   if (left_.empty()) return 0.0;
   if (unknown_cost_ || !(done_cost_s_ > 0.0)) {
     // Some runs' costs are unknown: the plain rate.
-    return double(left_.size()) * elapsed_s / double(done_);
+    std::size_t runs = 0;
+    for (const auto& [config, n] : left_) runs += n;
+    return double(runs) * elapsed_s / double(done_);
   }
   double cost = 0.0;
-  for (const auto& [id, key] : left_) cost += expected_cost_s(key);
+  for (const auto& [config, runs] : left_) cost += double(runs) * expected_cost_s(config);
   const double parallelism = done_cost_s_ / elapsed_s;
   return cost / parallelism;
 }

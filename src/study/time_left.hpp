@@ -30,10 +30,13 @@ class TimeLeft {
     double sum_s = 0.0;
     int runs = 0;
   };
-  // By planner, field and UAV count.
+  // A configuration: planner, field and UAV count. The runs left are counted by it, so that an
+  // estimate costs a few configurations, not every run of a large grid.
   using Config = std::tuple<std::string, double, int>;
+  [[nodiscard]] static Config config_of(const RunKey& key);
+  [[nodiscard]] double expected_cost_s(const Config& config) const;
   std::map<Config, Cost> costs_;
-  std::map<std::string, RunKey> left_;  // by run id
+  std::map<Config, std::size_t> left_;
   double done_cost_s_ = 0.0;
   std::size_t done_ = 0;
   bool unknown_cost_ = false;
