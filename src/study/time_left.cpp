@@ -61,7 +61,7 @@ double TimeLeft::expected_cost_s(const Config& config) const {
   double per_pair = 0.0;
   for (const auto& [known, cost] : costs_) {
     const double n = double(std::get<2>(known));
-    per_pair += cost.sum_s / (n * n);
+    per_pair += cost.sum_s / cost.runs / (n * n);
   }
   return per_pair / double(costs_.size()) * double(key_uavs) * double(key_uavs);
 }

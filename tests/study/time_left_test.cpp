@@ -48,6 +48,15 @@ TEST(TimeLeft, APlannerNotYetFlownIsCostedPerPairOfTheOthers) {
   EXPECT_NEAR(*left.seconds_left(0.16), 0.8, 1e-9);
 }
 
+TEST(TimeLeft, APlannerNotYetFlownIsCostedByTheMeanRunOfEachConfiguration) {
+  // Two runs of `none` at 4 UAVs, 0.16 s each: 0.01 s per UAV squared, as with one run; the
+  // per-pair cost is each configuration's mean run, not the sum of its runs.
+  TimeLeft left({key(4, 0, "none"), key(4, 1, "none"), key(8, 0, "orca")});
+  left.finished(key(4, 0, "none"), 0.16);
+  left.finished(key(4, 1, "none"), 0.16);
+  EXPECT_NEAR(left.expected_cost_s(key(8, 0, "orca")), 0.64, 1e-12);
+}
+
 TEST(TimeLeft, RunsOfUnknownCostFallBackToThePlainRate) {
   TimeLeft left({key(2, 0), key(2, 1), key(2, 2), key(2, 3)});
   left.finished(key(2, 0), 0.0);  // another rank's: no cost known
