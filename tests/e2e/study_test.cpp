@@ -199,6 +199,29 @@ TEST_F(Study, AStoreThatCannotBeWrittenIsAWriteFailureNotBadInput) {
   EXPECT_EQ(resumed.status, 0) << resumed.err;
 }
 
+// The 180-run study of the two tests below (about 2 s on 2 cores), started in the background
+// into `out`, its stderr into `log`; the child's pid, or -1.
+pid_t study_in_background(const std::string& out, const std::string& log) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(log.c_str(), "w", stderr);
+    ::execl(UAVCA_BINARY, UAVCA_BINARY, "study", "--scenarios", "60", "--uavs", "16", "--fields",
+            "500", "--no-report", "--jobs", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  return pid;
+}
+
+// Waits until the store `db` holds a run or the study `pid` ends; whether it ended (`status`
+// then its wait status).
+bool wait_for_a_stored_run(pid_t pid, const fs::path& db, int& status) {
+  bool ended = false;
+  (void)eventually(
+      [&] { return (ended = ::waitpid(pid, &status, WNOHANG) == pid) || stored_runs(db) > 0; },
+      std::chrono::minutes(30));
+  return ended;
+}
+
 TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
   // About 2 s of work on 2 cores, stored every half second: a kill after the first store lands
   // mid-way.
@@ -207,24 +230,13 @@ TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
   // so its runs are the same checked runs (checking them again would double this test's time).
   ASSERT_EQ(run("study " + grid + " --check --out " + quoted(path("whole"))).status, 0);
 
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string out = path("killed");
-    const std::string log = path("io/killed.log");
-    std::freopen(log.c_str(), "w", stderr);
-    ::execl(UAVCA_BINARY, UAVCA_BINARY, "study", "--scenarios", "60", "--uavs", "16", "--fields",
-            "500", "--no-report", "--jobs", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
   // Killed as soon as its store holds a run, so that it dies mid-way however slow the machine
   // is (the sanitizers, valgrind, a loaded CI): a fixed delay had landed before the first run.
-  const fs::path db = fs::path(path("killed")) / "results.sqlite";
+  const pid_t pid = study_in_background(path("killed"), path("io/killed.log"));
+  ASSERT_GE(pid, 0);
   int status = 0;
-  bool ended = false;
-  (void)eventually(
-      [&] { return (ended = ::waitpid(pid, &status, WNOHANG) == pid) || stored_runs(db) > 0; },
-      std::chrono::minutes(30));
+  const bool ended =
+      wait_for_a_stored_run(pid, fs::path(path("killed")) / "results.sqlite", status);
   if (!ended) {
     ::kill(pid, SIGKILL);
     ::waitpid(pid, &status, 0);
@@ -242,23 +254,12 @@ TEST_F(Study, KilledWithSigkillResumesToTheUninterruptedResult) {
 // Ctrl-C says what was kept and how to go on, and exits 130 (SPEC 8; issue 20, point 7): the
 // count it gives is the store's, and the same command then finishes the study.
 TEST_F(Study, InterruptedItSaysWhatWasKeptAndExits130) {
-  const pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
   const std::string log = path("io/interrupted.log");
-  if (pid == 0) {
-    const std::string out = path("int");
-    std::freopen(log.c_str(), "w", stderr);
-    ::execl(UAVCA_BINARY, UAVCA_BINARY, "study", "--scenarios", "60", "--uavs", "16", "--fields",
-            "500", "--no-report", "--jobs", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
-    std::_Exit(127);
-  }
+  const pid_t pid = study_in_background(path("int"), log);
+  ASSERT_GE(pid, 0);
   const fs::path db = fs::path(path("int")) / "results.sqlite";
   int status = 0;
-  bool ended = false;
-  (void)eventually(
-      [&] { return (ended = ::waitpid(pid, &status, WNOHANG) == pid) || stored_runs(db) > 0; },
-      std::chrono::minutes(30));
-  ASSERT_FALSE(ended) << "the study ended before the interrupt";
+  ASSERT_FALSE(wait_for_a_stored_run(pid, db, status)) << "the study ended before the interrupt";
   ::kill(pid, SIGINT);
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
