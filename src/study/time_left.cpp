@@ -39,7 +39,10 @@ double TimeLeft::expected_cost_s(const Config& config) const {
   if (const auto it = costs_.find(config); it != costs_.end()) {
     return it->second.sum_s / it->second.runs;
   }
-  const auto& [key_planner, key_field, key_uavs] = config;
+  // Named, not bound: clang before 16 cannot capture a structured binding in a lambda.
+  const std::string& key_planner = std::get<0>(config);
+  const double key_field = std::get<1>(config);
+  const int key_uavs = std::get<2>(config);
   const auto scaled = [&](bool same_field) -> std::optional<double> {
     std::optional<double> best;
     double best_gap = std::numeric_limits<double>::infinity();
