@@ -12,6 +12,11 @@ endif()
 option(UAVCA_WERROR "Treat warnings as errors" OFF)
 option(UAVCA_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(UAVCA_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+# The Python module (python/): every library is then position-independent, to be linked into it.
+option(UAVCA_BUILD_PYTHON "Build the Python module uavca (python/)" ON)
+if(UAVCA_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -98,6 +103,11 @@ if(UAVCA_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# After the tests' enable_testing(), so that its pytest suites are CTest's too.
+if(UAVCA_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(UAVCA_BUILD_BENCHMARKS)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "catalogue.hpp"
 #include "commands.hpp"
 #include "planners/registry.hpp"
 #include "run_options.hpp"
@@ -13,7 +14,7 @@
 namespace uavca::app {
 namespace {
 
-nlohmann::json params_json(const std::vector<ParamInfo>& params) {
+nlohmann::json param_list_json(const std::vector<ParamInfo>& params) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& p : params) {
     list.push_back({{"name", p.name},
@@ -52,21 +53,7 @@ void print_params(const std::vector<ParamInfo>& params, const char* value_header
 
 int run_planners(bool json) {
   if (json) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& e : planner_registry()) {
-      list.push_back(
-          {{"name", e.name},
-           {"summary", e.summary},
-           {"source", e.source},
-           {"family", std::string(to_string(e.family))},
-           // What its results' policy_work counts; null for a path planner.
-           {"work_unit", e.work_unit.empty() ? nlohmann::json() : nlohmann::json(e.work_unit)},
-           {"plans_independently", e.plans_independently},
-           {"colour", e.colour},
-           {"params", params_json(e.params)},
-           {"aliases", alias_json(e.aliases)}});
-    }
-    std::cout << list.dump(2) << "\n";
+    std::cout << planners_json().dump(2) << "\n";
     return 0;
   }
   for (const auto& e : planner_registry()) {
@@ -92,19 +79,40 @@ int run_planners(bool json) {
 }
 
 int run_params(const RunOptions& run, bool json) {
-  const Preset preset = run.resolve(nullptr);
   if (json) {
-    std::cout << nlohmann::json{{"preset", preset.name}, {"params", params_json(preset.describe())}}
-                     .dump(2)
-              << "\n";
+    std::cout << params_json(run).dump(2) << "\n";
     return 0;
   }
+  const Preset preset = run.resolve(nullptr);
   std::printf("preset %s\n", preset.name.c_str());
   print_params(preset.describe(), "value");
   return 0;
 }
 
 }  // namespace
+
+nlohmann::json planners_json() {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& e : planner_registry()) {
+    list.push_back(
+        {{"name", e.name},
+         {"summary", e.summary},
+         {"source", e.source},
+         {"family", std::string(to_string(e.family))},
+         // What its results' policy_work counts; null for a path planner.
+         {"work_unit", e.work_unit.empty() ? nlohmann::json() : nlohmann::json(e.work_unit)},
+         {"plans_independently", e.plans_independently},
+         {"colour", e.colour},
+         {"params", param_list_json(e.params)},
+         {"aliases", alias_json(e.aliases)}});
+  }
+  return list;
+}
+
+nlohmann::json params_json(const RunOptions& run) {
+  const Preset preset = run.resolve(nullptr);
+  return {{"preset", preset.name}, {"params", param_list_json(preset.describe())}};
+}
 
 void add_catalogue(CLI::App& app, Action& action) {
   auto* planners = app.add_subcommand(

@@ -29,6 +29,7 @@
 #include "study/study_runner.hpp"
 #include "study/study_settings.hpp"
 #include "study/time_left.hpp"
+#include "study_command.hpp"
 #include "study_ranks.hpp"
 #include "world/short_legs.hpp"
 
@@ -78,20 +79,6 @@ void say_what_is_kept_on_interrupt(const std::string& out, std::size_t stored, s
   std::signal(SIGINT, on_study_interrupt);
   std::signal(SIGTERM, on_study_interrupt);
 }
-
-struct StudyOptions {
-  StudySpec spec;
-  int jobs = int(std::max(1u, std::thread::hardware_concurrency()));
-  std::string out = "results";
-  std::string shard;    // "K/N"
-  std::string courses;  // a folder of course files: the study's scenarios
-  bool report = true;
-  bool check = false;  // every run re-checked from its trace by the independent checker
-  RunOptions run;
-  // What the command line gave, so that a study preset fills in only the rest.
-  bool planners_given = false, uavs_given = false, out_given = false;
-  std::vector<std::string> grid_options_given;  // --uavs, --fields, ..., for --courses to refuse
-};
 
 Shard parse_shard(const std::string& text) {
   int k = 0, n = 0;
@@ -166,15 +153,58 @@ class ProgressPrinter {
 int run_report(const std::string& dir);
 
 // What the registry says of each of the study's planners, for study.json.
-std::vector<PlannerAbout> planners_about(const std::vector<std::string>& names) {
+std::vector<PlannerAbout> planners_about(const std::vector<std::string>& names,
+                                         const std::vector<ExternalPlanner>& external) {
   std::vector<PlannerAbout> about;
   for (const auto& name : names) {
     if (const PlannerEntry* e = find_planner(name)) {
       about.push_back({name, std::string(to_string(e->family)), e->colour, e->source});
     }
+    for (const ExternalPlanner& x : external) {
+      if (x.name == name) about.push_back({name, std::string(to_string(x.family)), "", x.source});
+    }
   }
   return about;
 }
+
+// The study's planners in the order it names them: the registry's configured (with the preset's
+// defaults and the overrides), the external ones as they came. An external planner's name must
+// be one a run id can hold and no registry planner's.
+PlannerFactories study_planners(const StudySpec& spec, const std::vector<ExternalPlanner>& external,
+                                const std::vector<ParamOverride>& overrides, const Preset& preset) {
+  std::vector<std::string> registered;
+  for (const auto& name : spec.planners) {
+    const bool is_external = std::any_of(external.begin(), external.end(),
+                                         [&](const ExternalPlanner& x) { return x.name == name; });
+    if (!is_external) registered.push_back(name);
+  }
+  for (const ExternalPlanner& x : external) {
+    if (x.name.empty() || run_id_name(x.name) != x.name) {
+      throw InputError("planner name '" + x.name +
+                       "': a study's planner is named in lower-case letters, digits and '-'");
+    }
+    if (find_planner(x.name) != nullptr) {
+      throw InputError("planner name '" + x.name +
+                       "' is a registered planner's; give the external planner another name");
+    }
+  }
+  PlannerFactories configured = configure_planners(registered, overrides, preset.planner_defaults);
+  PlannerFactories factories;
+  for (const auto& name : spec.planners) {
+    const auto x = std::find_if(external.begin(), external.end(),
+                                [&](const ExternalPlanner& e) { return e.name == name; });
+    if (x != external.end()) {
+      factories.emplace_back(name, x->make);
+      continue;
+    }
+    const auto c = std::find_if(configured.begin(), configured.end(),
+                                [&](const auto& f) { return f.first == name; });
+    factories.push_back(*c);
+  }
+  return factories;
+}
+
+}  // namespace
 
 int run_study_command(StudyOptions& o) {
   StudySpec& spec = o.spec;
@@ -200,7 +230,7 @@ int run_study_command(StudyOptions& o) {
   }
   check_study_limits(spec, preset);
   const PlannerFactories factories =
-      configure_planners(spec.planners, planner_overrides, preset.planner_defaults);
+      study_planners(spec, o.external_planners, planner_overrides, preset);
   const Shard shard = o.shard.empty() ? Shard{} : parse_shard(o.shard);
 
   // Rank 0 (the only rank without MPI) owns the store and decides what is left to run.
@@ -250,13 +280,16 @@ int run_study_command(StudyOptions& o) {
       o.jobs, ranks.size() > 1 ? (" x " + std::to_string(ranks.size()) + " ranks").c_str() : "");
   // Written now as well as at the end, so that the report of an interrupted study knows its
   // seed, preset and grid.
-  write_study_json(o.out, spec, settings, planners_about(spec.planners), "");
+  write_study_json(o.out, spec, settings, planners_about(spec.planners, o.external_planners), "");
   try {
     std::vector<RunKey> pending;
     for (const std::uint32_t i : plan.pending) pending.push_back(plan.runs[i]);
     TimeLeft time_left(std::move(pending));
     ProgressPrinter progress(plan.runs.size() - plan.pending.size(), time_left);
-    say_what_is_kept_on_interrupt(o.out, plan.runs.size() - plan.pending.size(), plan.runs.size());
+    if (o.exit_on_interrupt) {
+      say_what_is_kept_on_interrupt(o.out, plan.runs.size() - plan.pending.size(),
+                                    plan.runs.size());
+    }
     std::size_t stored = 0;
     const auto started = std::chrono::steady_clock::now();
     const auto keep = [&](std::vector<RunRecord>&& batch) {
@@ -272,6 +305,7 @@ int run_study_command(StudyOptions& o) {
     StudyCallbacks callbacks;
     callbacks.on_batch = keep;
     callbacks.on_progress = [&](const StudyProgress&) {
+      if (o.poll) o.poll();
       ranks.receive(keep, false);
       report_progress();
     };
@@ -297,12 +331,15 @@ int run_study_command(StudyOptions& o) {
   if (const auto key = o.report ? trajectory_run(*store, spec) : std::nullopt) {
     trajectory = write_trajectory_trace(o.out, fly(*key), preset);
   }
-  write_study_json(o.out, spec, settings, planners_about(spec.planners), trajectory);
+  write_study_json(o.out, spec, settings, planners_about(spec.planners, o.external_planners),
+                   trajectory);
   if (o.report) write_replays(o.out, replay_runs(*store, spec), fly, preset);
   std::fprintf(stderr, "study: %zu runs stored in %s/results.sqlite (runs.csv, uavs.csv)\n",
                store->run_count(), o.out.c_str());
   return o.report ? run_report(o.out) : 0;
 }
+
+namespace {
 
 int run_report(const std::string& dir) {
   return run_python_script(UAVCA_REPORT_SCRIPT, "UAVCA_REPORT_SCRIPT", {dir});

@@ -55,8 +55,9 @@ Preset RunOptions::resolve(std::vector<ParamOverride>* planner_overrides) const 
   return p;
 }
 
-Scenario read_run_scenario(const std::string& file, Preset& preset) {
-  const Scenario scenario = read_scenario_file(file, preset.world, preset.given);
+std::vector<std::string> adopt_run_world(const Scenario& scenario, Preset& preset,
+                                         const std::string& source) {
+  std::vector<std::string> notes;
   WorldDefaults flown = preset.world;
   flown.field_size_m = scenario.field.size_m;
   flown.cell_m = scenario.field.cell_m;
@@ -75,25 +76,34 @@ Scenario read_run_scenario(const std::string& file, Preset& preset) {
   }
   // Said when a preset was chosen: the thesis's world is what a file states of itself.
   if (!differs.empty() && preset.name != "thesis") {
-    std::cerr << "uavca: " << file << " states " << differs
-              << "; the file's values are flown (--set KEY=VALUE flies another)\n";
+    notes.push_back(source + " states " + differs +
+                    "; the file's values are flown (--set KEY=VALUE flies another)");
   }
   const bool literal_step =
       preset.sim.kinematics == TickKinematics::kTestbed && preset.sim.testbed_literal_step;
   if (literal_step && std::any_of(scenario.uavs.begin(), scenario.uavs.end(), [](const auto& m) {
         return m.spec.speed_mps != kTestbedSpeed_mps;
       })) {
-    std::cerr << "uavca: kinematics=testbed with testbed_literal_step steps every plane's "
-                 "longitude as at the test bed's "
-              << format_number(kTestbedSpeed_mps)
-              << " m/s whatever its speed, as the test bed does (--set "
-                 "testbed_literal_step=false steps it at its own)\n";
+    notes.push_back(
+        "kinematics=testbed with testbed_literal_step steps every plane's "
+        "longitude as at the test bed's " +
+        format_number(kTestbedSpeed_mps) +
+        " m/s whatever its speed, as the test bed does (--set "
+        "testbed_literal_step=false steps it at its own)");
   }
   if (const std::string legs = describe_short_legs(scenario, preset.sim.acceptance_radius_m);
       !legs.empty()) {
-    std::cerr << "uavca: " << file << ": " << legs << "\n";
+    notes.push_back(source + ": " + legs);
   }
   preset.world = flown;
+  return notes;
+}
+
+Scenario read_run_scenario(const std::string& file, Preset& preset) {
+  Scenario scenario = read_scenario_file(file, preset.world, preset.given);
+  for (const std::string& note : adopt_run_world(scenario, preset, file)) {
+    std::cerr << "uavca: " << note << "\n";
+  }
   return scenario;
 }
 

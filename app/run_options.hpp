@@ -28,6 +28,11 @@ struct RunOptions {
 // flown (the field, and the first UAV's speed and turn rate), so that a trace records it; a value
 // the file states over the preset's own is said on stderr, once, with how to fly the preset's.
 [[nodiscard]] Scenario read_run_scenario(const std::string& file, Preset& preset);
+// read_run_scenario's second half, for a scenario read already (with preset.world and
+// preset.given): `preset.world` made to say what is flown, and what is worth saying of it
+// (`source` names the scenario), one line each, for the caller to say.
+[[nodiscard]] std::vector<std::string> adopt_run_world(const Scenario& scenario, Preset& preset,
+                                                       const std::string& source);
 
 // What the planners may need of the machine, from the environment: the policy cache folder
 // ($UAVCA_CACHE_DIR, $XDG_CACHE_HOME/uavca or $HOME/.cache/uavca).

@@ -86,8 +86,7 @@ void run_replans(benchmark::State& state, const char* planner,
       fallbacks += is_fallback(result.status) ? 1 : 0;
       benchmark::DoNotOptimize(result);
     } else {
-      const PolicyResult result = p.velocity_policy()->command(
-          {r.step_s, r.own, r.own_velocity_mps, r.spec, r.goal_m, r.intruders, r.intruder_intents});
+      const PolicyResult result = p.velocity_policy()->command(policy_request(r));
       work += std::int64_t(result.work);
       benchmark::DoNotOptimize(result);
     }

@@ -44,6 +44,7 @@ build=${UAVCA_FUZZ_BUILD_DIR:-build-fuzz}
 # fuzzing"): the same code, in a little over half the compile time.
 cmake -S . -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DUAVCA_FUZZ=ON -DCMAKE_UNITY_BUILD=ON -DUAVCA_BUILD_TESTS=OFF -DUAVCA_BUILD_BENCHMARKS=OFF \
+  -DUAVCA_BUILD_PYTHON=OFF \
   >/dev/null
 cmake --build "$build" --target uavca_fuzzers --parallel "$jobs"
 ((build_only)) && exit 0

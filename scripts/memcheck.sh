@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || bash scripts/install_packages.sh memcheck valgrind
 cmake -S . -B build-memcheck -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DUAVCA_MEMCHECK=ON \
-  -DUAVCA_BUILD_BENCHMARKS=OFF ${UAVCA_CMAKE_ARGS:-} >/dev/null
+  -DUAVCA_BUILD_BENCHMARKS=OFF -DUAVCA_BUILD_PYTHON=OFF ${UAVCA_CMAKE_ARGS:-} >/dev/null
 cmake --build build-memcheck --parallel "$(nproc)"
 ctest --test-dir build-memcheck --output-on-failure --parallel "$(nproc)" \
   -E '^(browser_replay|browser_replay_large|mavlink_cross_check|report_selftest)$' \

@@ -7,7 +7,7 @@
 # which adds the section "Ablations of the differences" to results/report.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh uavca
+bash scripts/setup.sh uavca uavca_python
 build/app/uavca study --out results
 echo "Report: results/report.md (figures in results/figures/, data in results/runs.csv, uavs.csv)"
 echo "The ablations of the statements it differs from: bash scripts/ablation.sh"

@@ -41,6 +41,10 @@ skipped=(
   report_selftest
 )
 
+# The Python module and its pytest suites are left out of this pass: the extension would need the
+# sanitizers' runtime preloaded into /usr/bin/python3, whose own allocations LeakSanitizer then
+# reports. What the module calls is the libraries and the command line's code, which this pass
+# runs; the module's own conversions run in the Release pass.
 # clang, not GCC: the same sanitizers in half of GCC's compile time here (Debian's clang 14
 # and its sanitizer runtimes, libclang-rt-14-dev), and a second compiler's warnings.
 bash scripts/install_packages.sh sanitizers clang libclang-rt-14-dev
@@ -49,7 +53,7 @@ if [[ -f build-asan/CMakeCache.txt ]] && ! grep -q '^CMAKE_CXX_COMPILER:.*clang+
   rm -rf build-asan
 fi
 cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
-  -DUAVCA_SANITIZE=ON -DCMAKE_UNITY_BUILD=ON -DUAVCA_BUILD_BENCHMARKS=OFF \
+  -DUAVCA_SANITIZE=ON -DCMAKE_UNITY_BUILD=ON -DUAVCA_BUILD_BENCHMARKS=OFF -DUAVCA_BUILD_PYTHON=OFF \
   ${UAVCA_CMAKE_ARGS:-} >/dev/null
 cmake --build build-asan --parallel "$(nproc)"
 ((build_only)) && exit 0

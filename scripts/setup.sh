@@ -17,6 +17,8 @@ packages=(
   libgeographiclib-dev             # geodetic <-> local metres for the test bed's course files
   python3-matplotlib               # the studies' figures (run by /usr/bin/python3)
   libopenmpi-dev openmpi-bin       # mpirun -np K uavca study
+  pybind11-dev python3-dev python3-numpy  # the Python module (python/), for /usr/bin/python3
+  python3-pandas python3-pytest    # its study results as DataFrames; its tests
 )
 bash scripts/install_packages.sh setup "${packages[@]}"
 

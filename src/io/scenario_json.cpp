@@ -135,10 +135,6 @@ Vec2 point(const Where& where, const std::string& path, const json& v, const Fie
 
 Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
                         std::string_view source, std::span<const std::string> given) {
-  const auto file_states = [&](const json& block, const char* key, const char* param) {
-    return block.contains(key) && std::find(given.begin(), given.end(), param) == given.end();
-  };
-  const Where where{std::string(source)};
   json doc;
   try {
     const std::string marked = mark_non_finite_numbers(text);
@@ -146,6 +142,15 @@ Scenario parse_scenario(std::string_view text, const WorldDefaults& defaults,
   } catch (const json::exception& e) {
     throw InputError(std::string(source) + ": not valid JSON: " + e.what());
   }
+  return parse_scenario_document(doc, defaults, source, given);
+}
+
+Scenario parse_scenario_document(const nlohmann::json& doc, const WorldDefaults& defaults,
+                                 std::string_view source, std::span<const std::string> given) {
+  const auto file_states = [&](const json& block, const char* key, const char* param) {
+    return block.contains(key) && std::find(given.begin(), given.end(), param) == given.end();
+  };
+  const Where where{std::string(source)};
   if (!doc.is_object()) where.fail("(top level)", "expected an object, got " + type_name(doc));
   only_keys(where, "", doc, {"field", "uav", "uavs"});
 

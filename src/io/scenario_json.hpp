@@ -3,6 +3,7 @@
 // numbers, points outside the field, non-positive speeds or turn rates, duplicate ids and empty
 // waypoint lists are InputErrors that name the field and the UAV.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -19,6 +20,12 @@ namespace uavca {
 [[nodiscard]] Scenario parse_scenario(std::string_view json_text, const WorldDefaults& defaults,
                                       std::string_view source,
                                       std::span<const std::string> given = {});
+// As parse_scenario, of a document already parsed (one built in memory: the Python module's
+// scenarios), with the same checks and messages.
+[[nodiscard]] Scenario parse_scenario_document(const nlohmann::json& document,
+                                               const WorldDefaults& defaults,
+                                               std::string_view source,
+                                               std::span<const std::string> given = {});
 [[nodiscard]] Scenario load_scenario(const std::filesystem::path& path,
                                      const WorldDefaults& defaults,
                                      std::span<const std::string> given = {});

@@ -46,6 +46,8 @@ struct PlanRequest {
   // the next (the scenario's UAV index; on the link a system id or an ADS-B address): a planner
   // may hold what it decided about an intruder for the encounter. Empty when unknown.
   std::span<const std::uint64_t> intruder_ids;
+  // Who the UAV itself is, as its intruders' ids name UAVs (the scenario's UAV index).
+  std::uint64_t own_id = 0;
   // The UAV's own claim, as the intruders see it (empty unless the planner reads claimed
   // paths): a planner may find it still clear and keep it.
   Intent own_intent;
@@ -97,6 +99,10 @@ class PathPlanner {
   // the same. False unless a planner says so.
   [[nodiscard]] virtual bool plans_independently() const { return false; }
 };
+
+// What a velocity policy is asked at a decision step where a path planner would be asked
+// `request`: the same UAV, goal and intruders (the spans point into the request's).
+[[nodiscard]] PolicyRequest policy_request(const PlanRequest& request);
 
 // What a planner hands back at a decision step: a path to fly (a search, an optimisation), or,
 // every step while it avoids, what to fly for the step (a velocity policy).

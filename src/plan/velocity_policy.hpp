@@ -8,6 +8,7 @@
 // decision step. What it counted to decide is its own work, in its own unit (half-planes,
 // force terms, ...), never search nodes. A policy has no expected failure: it always commands.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -29,6 +30,12 @@ struct PolicyRequest {
   // What each intruder shares of its intent, in the order of `intruders`: whether it avoids
   // too (a policy reads no claimed path). Empty: every intruder cooperative.
   std::span<const Intent> intruder_intents;
+  // Who each intruder is, in the order of `intruders` (PlanRequest::intruder_ids); may be empty.
+  std::span<const std::uint64_t> intruder_ids;
+  double now_s = 0.0;
+  // Who the UAV is (PlanRequest::own_id), and its mission after the goal.
+  std::uint64_t own_id = 0;
+  std::span<const Vec2> later_waypoints;
 };
 
 // What a velocity policy commands for the next decision step. A fixed-wing UAV flies at its

@@ -45,9 +45,7 @@ struct Replan {
   // A velocity policy asked from the request's own state, intruders and goal, and its command
   // turned into the path that flies it.
   [[nodiscard]] Decision command(VelocityPolicy& policy) const {
-    const PolicyResult answer =
-        policy.command({request.step_s, request.own, request.own_velocity_mps, request.spec,
-                        request.goal_m, request.intruders, request.intruder_intents});
+    const PolicyResult answer = policy.command(policy_request(request));
     Decision d;
     d.plan.status = PlanStatus::kPlanned;
     d.plan.path_m = command_path(answer.command, request.own, request.spec.speed_mps,
@@ -170,6 +168,7 @@ void AvoidanceController::decide(double now_s, const AirPicture& picture,
     request.spec = pilot.spec;
     request.goal_m = pilot.goal_m;
     request.later_waypoints = pilot.later_waypoints;
+    if (a < picture.ids.size()) request.own_id = picture.ids[a];
     request.acceptance_radius_m = settings_.acceptance_radius_m;
     if (with_paths) request.own_intent = intent_of(a, true);
     request.traffic_density_per_km2 = traffic_density_per_km2;
