@@ -8,7 +8,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(UAVCA_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
 pybind11_add_module(_uavca bindings/module.cpp bindings/json_bridge.cpp
-                    bindings/python_planner.cpp bindings/run_bindings.cpp)
+                    bindings/python_planner.cpp bindings/run_bindings.cpp bindings/environment.cpp)
 target_link_libraries(_uavca PRIVATE uavca_cli)
 set_target_properties(_uavca PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${UAVCA_PYTHON_DIR}/uavca)
 
@@ -37,4 +37,23 @@ if(UAVCA_BUILD_TESTS)
       TIMEOUT 600
       ENVIRONMENT "PYTHONPATH=${UAVCA_PYTHON_DIR};UAVCA_BIN=$<TARGET_FILE:uavca>;UAVCA_CACHE_DIR=${CMAKE_BINARY_DIR}/cache;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
+endif()
+
+# The benchmark script, run for a few steps: it is a benchmark, not a test, so nothing is timed
+# here; this only keeps it working.
+if(UAVCA_BUILD_TESTS)
+  add_test(NAME python_env_bench_quick
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/env_bench.py --quick)
+  set_tests_properties(python_env_bench_quick PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "PYTHONPATH=${UAVCA_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# The learning example, in brief (a few generations, four scenarios a planner): it must run to
+# its end; what it learns in full is in the README.
+if(UAVCA_BUILD_TESTS)
+  set(uavca_learn_out ${CMAKE_CURRENT_BINARY_DIR}/learn-quick)
+  add_test(NAME python_learn_heading_policy_quick
+           COMMAND /bin/sh -c "rm -rf '${uavca_learn_out}' && '${Python3_EXECUTABLE}' '${PROJECT_SOURCE_DIR}/examples/learn_heading_policy.py' --quick --jobs 1 --out '${uavca_learn_out}'")
+  set_tests_properties(python_learn_heading_policy_quick PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${UAVCA_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1")
 endif()

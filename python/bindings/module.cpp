@@ -13,6 +13,7 @@
 #include "catalogue.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "environment.hpp"
 #include "io/course_file.hpp"
 #include "io/scenario_json.hpp"
 #include "json_bridge.hpp"
@@ -232,6 +233,7 @@ PYBIND11_MODULE(_uavca, m) {
       py::arg("preset"), py::arg("sets"));
 
   bind_runs(m);
+  bind_environment(m);
 }
 
 }  // namespace uavca::python

@@ -22,14 +22,7 @@
 namespace py = pybind11;
 
 namespace uavca::python {
-namespace {
-
-// A planner by its registered name, configured as `simulate --planner` configures it, or one
-// written in Python.
-struct FlownPlanner {
-  std::string name;
-  PlannerFactory make;
-};
+namespace {}  // namespace
 
 FlownPlanner flown_planner(py::handle planner, const std::vector<ParamOverride>& overrides,
                            const Preset& preset) {
@@ -53,6 +46,19 @@ app::RunOptions run_options(const std::string& preset, const std::vector<std::st
   run.sets = sets;
   return run;
 }
+
+Scenario flown_scenario(const Scenario& scenario, Preset& preset, const std::string& source,
+                        std::vector<std::string>& notes) {
+  Scenario flown = preset.given.empty() ? scenario
+                                        : parse_scenario(scenario_to_json(scenario), preset.world,
+                                                         source, preset.given);
+  for (std::string& note : app::adopt_run_world(flown, preset, source)) {
+    notes.push_back(std::move(note));
+  }
+  return flown;
+}
+
+namespace {
 
 // Every UAV's trajectory as numpy arrays: (T, 4) of time_s, x_m, y_m, heading_rad, and its
 // phase at each sample (sim/trace.hpp's UavPhase: 0 cruise, 1 avoiding, 2 crashed, 3 done).
@@ -85,12 +91,8 @@ py::dict simulate_binding(const Scenario& given_scenario, py::handle planner,
   if (threads < 1 || threads > 1024) {
     throw InputError("threads must be from 1 to 1024, got " + std::to_string(threads));
   }
-  // A world value set here is flown over the scenario's, as `--set` is over a file's.
-  const Scenario scenario =
-      preset.given.empty()
-          ? given_scenario
-          : parse_scenario(scenario_to_json(given_scenario), preset.world, source, preset.given);
-  const std::vector<std::string> notes = app::adopt_run_world(scenario, preset, source);
+  std::vector<std::string> notes;
+  const Scenario scenario = flown_scenario(given_scenario, preset, source, notes);
   const FlownPlanner flown = flown_planner(planner, overrides, preset);
   if (!trace_path.empty()) check_writable(trace_path);
   if (!html_path.empty()) check_writable(html_path);

@@ -79,3 +79,15 @@ def test_bad_studies_are_refused_as_the_command_line_refuses_them(cli, tmp_path)
         uavca.study(planners=["nope"], out=tmp_path / "y")
     assert "uavca: " + str(raised.value) == done.stderr.strip()
     assert not (tmp_path / "y").exists()
+
+
+def test_an_exception_in_a_python_planner_stops_the_study_and_reaches_the_caller(tmp_path):
+    class Failing:
+        name = "failing"
+
+        def decide(self, observation):
+            raise RuntimeError("the policy gave up at " + str(observation["time_s"]))
+
+    with pytest.raises(RuntimeError, match="the policy gave up at") as raised:
+        uavca.study(planners=["none", Failing()], out=tmp_path / "f", **GRID)
+    assert "decide" in [entry.name for entry in raised.traceback]

@@ -7,11 +7,14 @@
 
 A planner is a registered one's name (uavca.planners()) or an object of your own: one with
 decide(observation) is a velocity policy, one with plan(request) a path planner
-(uavca.planning explains both). Errors in what you give are uavca.InputError, a ValueError
-whose message names the field, the UAV or the parameter as the command line's does.
+(uavca.planning explains both). uavca.ParallelEnv is a multi-agent environment for learning,
+in the shape of PettingZoo's Parallel API (uavca.env explains it). Errors in what you give are
+uavca.InputError, a ValueError whose message names the field, the UAV or the parameter as the
+command line's does.
 """
 
 from uavca._uavca import InputError, PlannerError, Scenario, WriteError
+from uavca.env import ParallelEnv
 from uavca.planning import Command, params, planners
 from uavca.runs import Result, StudyResult, simulate, study
 from uavca.scenarios import generate
@@ -19,6 +22,7 @@ from uavca.scenarios import generate
 __all__ = [
     "Command",
     "InputError",
+    "ParallelEnv",
     "PlannerError",
     "Result",
     "Scenario",

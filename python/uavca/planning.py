@@ -24,7 +24,9 @@ and ``traffic_density_per_km2``) is a dict:
 
 ``decide`` answers with None (fly straight at the goal), a heading in radians (held one decision
 step), a :class:`Command`, or a dict with ``heading_rad`` or ``turn_rate_rad_s`` and optionally
-``hold_s``. ``plan`` answers with an (m, 2) array of points to fly through to the goal, or None
+``hold_s``. A command is flown as a path the UAV's pure pursuit follows 10 m ahead (path_lookahead_m), as
+the registered policies' are: a turn held for one step (5 m of arc) is mostly cut; hold a turn
+two steps or more. ``plan`` answers with an (m, 2) array of points to fly through to the goal, or None
 (fly the mission). Anything else, a NaN or a turn beyond the UAV's limit, raises
 uavca.PlannerError naming the planner, the UAV and the time; an exception raised by your code
 reaches the caller as it was raised.

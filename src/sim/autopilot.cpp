@@ -19,11 +19,18 @@ FlownTick Autopilot::fly(const Field& field, const UavMission& m, const SimParam
   const Vec2 waypoint = m.waypoints[next_waypoint];
   double command =
       pursuit.empty() ? heading_to(pose, waypoint) : pursuit.command(pose, sim.path_lookahead_m);
+  if (steering) {
+    // A turn rate is the heading it turns to in a tick, which the kinematics turn to exactly.
+    command = steering->kind == Steering::Kind::kHeading
+                  ? steering->value
+                  : pose.heading_rad + steering->value * sim.tick_s;
+  }
   if (sim.kinematics == TickKinematics::kTestbed) {
     // AU_UAV_ROS's plane flies to a point (its destination); a plan's heading becomes the point
     // that far ahead along it. Nothing keeps it in the field.
-    const Vec2 aim =
-        pursuit.empty() ? waypoint : pose.position + heading_unit(command) * sim.path_lookahead_m;
+    const Vec2 aim = pursuit.empty() && !steering
+                         ? waypoint
+                         : pose.position + heading_unit(command) * sim.path_lookahead_m;
     const Pose next = earth_of(earth, field)
                           .step(pose, aim, m.spec.speed_mps * sim.tick_s,
                                 rad_to_deg(m.spec.max_turn_rate_rad_s) * sim.tick_s,

@@ -14,11 +14,23 @@
 
 namespace uavca {
 
+// A heading or a turn rate commanded tick by tick, flown exactly within the turn limit (and kept
+// in the field as any command is): how a driver outside the simulator steers a UAV directly
+// (the Python environment), rather than through a planned path.
+struct Steering {
+  enum class Kind { kHeading, kTurn };
+  Kind kind = Kind::kHeading;
+  double value = 0.0;  // kHeading: rad clockwise from north; kTurn: rad/s, clockwise positive
+  [[nodiscard]] static Steering heading(double rad) { return {Kind::kHeading, rad}; }
+  [[nodiscard]] static Steering turn(double rad_s) { return {Kind::kTurn, rad_s}; }
+};
+
 struct Autopilot {
   Pose pose;
   std::size_t next_waypoint = 0;
   Vec2 leg_from;
-  PathPursuit pursuit;  // empty: fly the mission
+  PathPursuit pursuit;               // empty: fly the mission
+  std::optional<Steering> steering;  // when set, flown instead of the plan or the mission
   // Where the field lies on the earth, for the test bed's geometry (kinematics=testbed,
   // separation=haversine); without one, where the test bed's courses lie.
   std::optional<TestbedGeometry> earth;

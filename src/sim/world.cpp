@@ -107,7 +107,9 @@ bool World::any_airborne() const {
 
 bool World::over() const { return finished_ || tick_ >= max_ticks_ || !any_airborne(); }
 
-void World::step() {
+void World::step() { step({}); }
+
+void World::step(std::span<const std::optional<Steering>> steering) {
   if (over()) return;
   judge_step();
   sense();
@@ -116,7 +118,7 @@ void World::step() {
   if (!judge_->conflicts_per_tick()) {
     recorder_.conflicts(written_time_s(tick_), picture_.alerts.conflicts);
   }
-  decide();
+  decide(steering);
   if (!any_airborne()) {
     finished_ = true;
     return;
@@ -165,10 +167,16 @@ void World::sense() {
 
 // Every cooperative airborne UAV is a pilot; a non-cooperative one flies its mission whatever
 // comes.
-void World::decide() {
+void World::decide(std::span<const std::optional<Steering>> steering) {
   std::vector<Pilot> pilots;
   for (std::size_t t = 0; t < flight_of_track_.size(); ++t) {
-    FlyingUav& f = flights_[flight_of_track_[t]];
+    const std::size_t i = flight_of_track_[t];
+    FlyingUav& f = flights_[i];
+    f.autopilot.steering = i < steering.size() ? steering[i] : std::nullopt;
+    if (f.autopilot.steering) {
+      f.autopilot.pursuit = PathPursuit();  // the steering is flown, not a plan
+      continue;
+    }
     if (!f.cooperative || f.autopilot.finished(*f.mission)) continue;
     const auto& waypoints = f.mission->waypoints;
     const std::size_t next = f.autopilot.next_waypoint;

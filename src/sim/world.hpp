@@ -82,6 +82,11 @@ class World {
   [[nodiscard]] bool over() const;
   // One decision step and its ticks (or fewer, when the run ends inside it).
   void step();
+  // The same, but every UAV given a steering in `steering` (by scenario index; a shorter span
+  // leaves the rest alone) flies it for the step instead of asking its planner; the others are
+  // decided for as in step(). A UAV steered at one step and not at the next flies its mission
+  // again, or its planner's answer.
+  void step(std::span<const std::optional<Steering>> steering);
   // Simulated time now, as the decisions see it.
   [[nodiscard]] double time_s() const { return double(tick_) * sim().tick_s; }
   // The time of a tick as it is written out (metrics, traces; to_written_time_s). Decisions
@@ -104,7 +109,7 @@ class World {
   [[nodiscard]] bool any_airborne() const;
   void judge_step();
   void sense();
-  void decide();
+  void decide(std::span<const std::optional<Steering>> steering);
   void act();
   void judge_tick();
   void reach_waypoints(double time_s);

@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "planners/registry.hpp"
 #include "sim/simulator.hpp"
@@ -128,6 +131,73 @@ TEST(World, OwnsWhatItFlies) {
   EXPECT_EQ(m.crashes, 0);
   EXPECT_EQ(m.missions_completed, 2);
   EXPECT_GT(m.planner_calls, 0);
+}
+
+// A UAV heading north from the field's centre, its waypoint far ahead, flown by `planner`.
+std::unique_ptr<World> northbound_world(const std::string& planner = "none") {
+  const Scenario s =
+      testing_support::scenario({testing_support::uav("a", {250, 250}, {{250, 480}})});
+  return std::make_unique<World>(s, Preset{}, find_planner(planner)->configure({}),
+                                 SimOptions{planner});
+}
+
+TEST(WorldSteering, AHeldTurnRateIsTheArcOfThatRate) {
+  auto world = northbound_world();
+  const double rate = 0.2;  // rad/s, under the 22 deg/s limit
+  const std::vector<std::optional<Steering>> steer{Steering::turn(rate)};
+  world->step(steer);
+  // The circle of radius v / rate, flown for the step (x east, y north, heading clockwise from
+  // north): x = (v / w)(1 - cos wt), y = (v / w) sin wt.
+  const double r = 5.0 / rate, turned = rate * 1.0;
+  const Pose& pose = world->flights()[0].pose();
+  EXPECT_NEAR(pose.heading_rad, turned, 1e-12);
+  EXPECT_NEAR(pose.position.x, 250.0 + r * (1.0 - std::cos(turned)), 1e-9);
+  EXPECT_NEAR(pose.position.y, 250.0 + r * std::sin(turned), 1e-9);
+}
+
+TEST(WorldSteering, AHeadingOrATurnBeyondTheLimitIsFlownAtTheLimit) {
+  const double limit = deg_to_rad(22.0);
+  for (const Steering steering : {Steering::heading(deg_to_rad(90.0)), Steering::turn(3.0)}) {
+    auto world = northbound_world();
+    const std::vector<std::optional<Steering>> steer{steering};
+    world->step(steer);
+    EXPECT_NEAR(world->flights()[0].pose().heading_rad, limit, 1e-12);
+    world->step(steer);
+    EXPECT_NEAR(world->flights()[0].pose().heading_rad, 2.0 * limit, 1e-12);
+  }
+  // A heading within a step's turn is reached and held.
+  auto world = northbound_world();
+  const std::vector<std::optional<Steering>> steer{Steering::heading(deg_to_rad(10.0))};
+  world->step(steer);
+  world->step(steer);
+  EXPECT_NEAR(world->flights()[0].pose().heading_rad, deg_to_rad(10.0), 1e-12);
+}
+
+TEST(WorldSteering, ASteeredUavsPlannerIsNotAskedAndUnsteeredItFliesOn) {
+  const auto head_on = [] {
+    const Scenario s =
+        testing_support::scenario({testing_support::uav("a", {100, 250}, {{400, 250}}),
+                                   testing_support::uav("b", {400, 250}, {{100, 250}})});
+    return std::make_unique<World>(s, Preset{}, find_planner("astar-conservative")->configure({}),
+                                   SimOptions{"astar-conservative"});
+  };
+  auto steered = head_on();
+  // Each held on its heading (east and west): straight at each other, the planner never asked.
+  const std::vector<std::optional<Steering>> hold{Steering::heading(deg_to_rad(90.0)),
+                                                  Steering::heading(deg_to_rad(270.0))};
+  while (!steered->over()) steered->step(hold);
+  const RunMetrics crashed = steered->finish().metrics;
+  EXPECT_EQ(crashed.planner_calls, 0);
+  EXPECT_EQ(crashed.crashes, 1);
+
+  // Steered for 5 s, then left to the planner: it avoids and both complete.
+  auto released = head_on();
+  for (int k = 0; k < 5; ++k) released->step(hold);
+  while (!released->over()) released->step();
+  const RunMetrics m = released->finish().metrics;
+  EXPECT_GT(m.planner_calls, 0);
+  EXPECT_EQ(m.crashes, 0);
+  EXPECT_EQ(m.missions_completed, 2);
 }
 
 }  // namespace
