@@ -58,6 +58,7 @@ deterministic: the same seed, the same scenario, the same actions give the same 
 """
 
 import math
+import warnings
 
 import numpy as np
 
@@ -126,6 +127,8 @@ class ParallelEnv:
     def reset(self, seed=None, options=None):
         """A new episode: returns (observations, infos), dicts by agent."""
         observations, self.notes = self._engine.reset(self._episode_scenario(seed))
+        for note in self.notes:  # what `uavca simulate` would say of the scenario
+            warnings.warn(note, stacklevel=2)
         self.possible_agents = self._engine.agent_ids()
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
         self.agents = list(self.possible_agents)
@@ -137,6 +140,7 @@ class ParallelEnv:
         return self._by_agent(observations, self.agents), self._infos(self.agents)
 
     def observation_space(self, agent):
+        """The agent's observations' Box (after reset(), which makes the agents)."""
         self._check_agent(agent)
         return self._observation_space
 
