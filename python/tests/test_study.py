@@ -91,3 +91,14 @@ def test_an_exception_in_a_python_planner_stops_the_study_and_reaches_the_caller
     with pytest.raises(RuntimeError, match="the policy gave up at") as raised:
         uavca.study(planners=["none", Failing()], out=tmp_path / "f", **GRID)
     assert "decide" in [entry.name for entry in raised.traceback]
+
+
+def test_a_python_planners_study_is_checked_and_reported_as_the_command_line_reports_one(tmp_path):
+    done = uavca.study(planners=["none", Straight()], uavs=[4], fields=[500], scenarios=2,
+                       jobs=2, out=tmp_path / "r", report=True, check=True)
+    folder = tmp_path / "r"
+    assert (folder / "report.md").is_file() and (folder / "index.html").is_file()
+    # The worst runs are flown again for their replays, the Python planner's among them.
+    replays = sorted(p.name for p in (folder / "replays").iterdir())
+    assert any(name.endswith("-straight.html") for name in replays), replays
+    assert len(done.runs) == 4

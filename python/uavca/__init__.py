@@ -19,6 +19,11 @@ from uavca.planning import Command, params, planners
 from uavca.runs import Result, StudyResult, simulate, study
 from uavca.scenarios import generate
 
+# Named where they are used from: a traceback says uavca.InputError, not uavca._uavca.InputError.
+for _public in (InputError, PlannerError, Scenario, WriteError):
+    _public.__module__ = "uavca"
+del _public
+
 __all__ = [
     "Command",
     "InputError",
