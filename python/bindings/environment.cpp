@@ -13,6 +13,7 @@
 #include "detect/cpa.hpp"
 #include "io/result_json.hpp"
 #include "json_bridge.hpp"
+#include "numpy_arrays.hpp"
 #include "run_bindings.hpp"
 #include "sim/simulator.hpp"
 
@@ -22,12 +23,6 @@ namespace uavca::python {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-
-// The agent's frame: metres ahead along its heading and to its right.
-Vec2 in_own_frame(double heading_rad, Vec2 v) {
-  const double s = std::sin(heading_rad), c = std::cos(heading_rad);
-  return {v.x * s + v.y * c, v.x * c - v.y * s};
-}
 
 // The agent as its UAV's planner (Control::kAvoiding): asked while the UAV avoids, it answers
 // with the agent's action for the step, held as long as the registered policies hold theirs.

@@ -17,6 +17,7 @@
 #include "io/course_file.hpp"
 #include "io/scenario_json.hpp"
 #include "json_bridge.hpp"
+#include "numpy_arrays.hpp"
 #include "python_planner.hpp"
 #include "run_bindings.hpp"
 #include "run_options.hpp"
@@ -28,26 +29,13 @@ namespace uavca::python {
 namespace {
 
 Preset preset_of(const std::string& preset, const std::vector<std::string>& sets) {
-  app::RunOptions run;
-  run.preset = preset;
-  run.sets = sets;
-  return run.resolve(nullptr);
+  return run_options(preset, sets).resolve(nullptr);
 }
 
 // What a written scenario holds: the module's scenarios are always what save() would write, so
 // that one flown here and the same one flown by `uavca simulate` from its file are the same.
 Scenario as_written(const Scenario& s, std::string_view source) {
   return parse_scenario(scenario_to_json(s), WorldDefaults{}, source);
-}
-
-py::array_t<double> points(const std::vector<Vec2>& ps) {
-  py::array_t<double> a({py::ssize_t(ps.size()), py::ssize_t(2)});
-  auto m = a.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    m(i, 0) = ps[i].x;
-    m(i, 1) = ps[i].y;
-  }
-  return a;
 }
 
 template <class F>
@@ -75,11 +63,9 @@ and checked as the command line reads a scenario file.)")
           "_load",
           [](const std::string& path, const std::string& preset,
              const std::vector<std::string>& sets, bool planner_keys) {
-            app::RunOptions run;
-            run.preset = preset;
-            run.sets = sets;
             std::vector<ParamOverride> planner_overrides;
-            const Preset p = run.resolve(planner_keys ? &planner_overrides : nullptr);
+            const Preset p =
+                run_options(preset, sets).resolve(planner_keys ? &planner_overrides : nullptr);
             return read_scenario_file(path, p.world, p.given);
           },
           py::arg("path"), py::arg("preset"), py::arg("sets"), py::arg("planner_keys"))
@@ -225,10 +211,7 @@ PYBIND11_MODULE(_uavca, m) {
   m.def(
       "_params",
       [](const std::string& preset, const std::vector<std::string>& sets) {
-        app::RunOptions run;
-        run.preset = preset;
-        run.sets = sets;
-        return to_python(app::params_json(run));
+        return to_python(app::params_json(run_options(preset, sets)));
       },
       py::arg("preset"), py::arg("sets"));
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/params.hpp"
+#include "numpy_arrays.hpp"
 #include "world/kinematics.hpp"
 
 namespace py = pybind11;
@@ -31,51 +32,8 @@ Shared share(py::object object) {
   });
 }
 
-py::array_t<double> vector2(Vec2 v) {
-  py::array_t<double> a(2);
-  a.mutable_at(0) = v.x;
-  a.mutable_at(1) = v.y;
-  return a;
-}
-
-py::array_t<double> points(std::span<const Vec2> ps) {
-  py::array_t<double> a({py::ssize_t(ps.size()), py::ssize_t(2)});
-  auto m = a.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    m(i, 0) = ps[i].x;
-    m(i, 1) = ps[i].y;
-  }
-  return a;
-}
-
-// The UAV's frame: ahead along its heading, and to its right (headings run clockwise from
-// north, x east and y north).
-struct OwnFrame {
-  Vec2 ahead, right;
-  explicit OwnFrame(double heading_rad)
-      : ahead{std::sin(heading_rad), std::cos(heading_rad)},
-        right{std::cos(heading_rad), -std::sin(heading_rad)} {}
-  [[nodiscard]] Vec2 of(Vec2 v) const {
-    return {v.x * ahead.x + v.y * ahead.y, v.x * right.x + v.y * right.y};
-  }
-};
-
-struct Seen {
-  double now_s, step_s;
-  std::uint64_t own_id;
-  Pose own;
-  Vec2 own_velocity_mps;
-  UavSpec spec;
-  Vec2 goal_m;
-  std::span<const Vec2> later_waypoints;
-  std::span<const Track> intruders;
-  std::span<const Intent> intents;
-  std::span<const std::uint64_t> ids;
-};
-
 // What a Python planner is handed: numpy arrays of the UAV, its goal and its intruders.
-py::dict observation(const Seen& s) {
-  const OwnFrame frame(s.own.heading_rad);
+py::dict observation(const PolicyRequest& s) {
   const auto n = py::ssize_t(s.intruders.size());
   py::array_t<double> own_frame({n, py::ssize_t(4)});
   py::array_t<double> world({n, py::ssize_t(4)});
@@ -85,8 +43,8 @@ py::dict observation(const Seen& s) {
   auto w = world.mutable_unchecked<2>();
   for (py::ssize_t i = 0; i < n; ++i) {
     const Track& t = s.intruders[std::size_t(i)];
-    const Vec2 at = frame.of(t.position_m - s.own.position);
-    const Vec2 closing = frame.of(t.velocity_mps - s.own_velocity_mps);
+    const Vec2 at = in_own_frame(s.own.heading_rad, t.position_m - s.own.position);
+    const Vec2 closing = in_own_frame(s.own.heading_rad, t.velocity_mps - s.own_velocity_mps);
     o(i, 0) = at.x;
     o(i, 1) = at.y;
     o(i, 2) = closing.x;
@@ -95,10 +53,12 @@ py::dict observation(const Seen& s) {
     w(i, 1) = t.position_m.y;
     w(i, 2) = t.velocity_mps.x;
     w(i, 3) = t.velocity_mps.y;
-    ids.mutable_at(i) =
-        std::size_t(i) < s.ids.size() ? std::int64_t(s.ids[std::size_t(i)]) : std::int64_t(-1);
-    cooperative.mutable_at(i) =
-        std::size_t(i) < s.intents.size() ? s.intents[std::size_t(i)].cooperative() : true;
+    ids.mutable_at(i) = std::size_t(i) < s.intruder_ids.size()
+                            ? std::int64_t(s.intruder_ids[std::size_t(i)])
+                            : std::int64_t(-1);
+    cooperative.mutable_at(i) = std::size_t(i) < s.intruder_intents.size()
+                                    ? s.intruder_intents[std::size_t(i)].cooperative()
+                                    : true;
   }
   py::dict d;
   d["uav"] = s.own_id;
@@ -110,7 +70,7 @@ py::dict observation(const Seen& s) {
   d["speed_mps"] = s.spec.speed_mps;
   d["max_turn_rate_rad_s"] = s.spec.max_turn_rate_rad_s;
   d["goal_m"] = vector2(s.goal_m);
-  d["goal_own_m"] = vector2(frame.of(s.goal_m - s.own.position));
+  d["goal_own_m"] = vector2(in_own_frame(s.own.heading_rad, s.goal_m - s.own.position));
   d["later_waypoints_m"] = points(s.later_waypoints);
   d["intruders"] = own_frame;
   d["intruders_world"] = world;
@@ -201,10 +161,7 @@ class PythonPolicy final : public VelocityPolicy {
 
   PolicyResult command(const PolicyRequest& r) override {
     py::gil_scoped_acquire gil;
-    const Seen seen{r.now_s,       r.step_s, r.own_id,          r.own,       r.own_velocity_mps,
-                    r.spec,        r.goal_m, r.later_waypoints, r.intruders, r.intruder_intents,
-                    r.intruder_ids};
-    const py::object answer = object_->attr("decide")(observation(seen));
+    const py::object answer = object_->attr("decide")(observation(r));
     return {read_command(Answer(name_, r.own_id, r.now_s, "decide"), answer, r.spec, r.step_s), 1};
   }
   [[nodiscard]] std::string_view work_unit() const override { return "decisions"; }
@@ -221,10 +178,7 @@ class PythonPathPlanner final : public PathPlanner {
 
   PlanResult plan(const PlanRequest& r) override {
     py::gil_scoped_acquire gil;
-    const Seen seen{r.now_s,       r.step_s, r.own_id,          r.own,       r.own_velocity_mps,
-                    r.spec,        r.goal_m, r.later_waypoints, r.intruders, r.intruder_intents,
-                    r.intruder_ids};
-    py::dict request = observation(seen);
+    py::dict request = observation(policy_request(r));
     request["field_m"] = r.field != nullptr ? r.field->size_m : 0.0;
     request["cell_m"] = r.field != nullptr ? r.field->cell_m : 0.0;
     request["acceptance_radius_m"] = r.acceptance_radius_m;
